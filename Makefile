@@ -39,23 +39,35 @@ AUDIT      := build/tables/audit_equations.csv build/tables/audit_claims.csv
 FIG_DATA   := $(filter-out $(OUT)/data/table1.json $(OUT)/data/hypotheses.json \
                 $(OUT)/data/printed.json,$(DATA))
 
-.PHONY: help venv test lint audit codegen report model bench check-html readme-figure clean
+# ---- make help ------------------------------------------------------------------------------
+.PHONY: help venv lock test lint audit codegen report model bench check-html readme-figure clean
 
 help: ## List the targets
 	@echo "elevib - make targets (PARAMS=file.toml builds the report for your own elevator)"
 	@grep -hE '^[a-zA-Z_./%$$()-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | \
 	  awk -F'\t' '{printf "  %-26s %s\n", $$1, $$2}'
 
-$(STAMP): pyproject.toml
+LOCK   := requirements.lock
+# The extras the lock resolves (and .venv installs): everything the repo's own targets use.
+LOCK_EXTRAS := dev
+
+# .venv installs exactly the lock (versions and hashes), then elevib itself without dependencies.
+$(STAMP): pyproject.toml $(LOCK)
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -e '.[dev]'
+	$(PY) -m pip install -q --require-hashes -r $(LOCK)
+	$(PY) -m pip install -q --no-deps --no-build-isolation -e .
 	@touch $@
 
-venv: $(STAMP) ## Create .venv and install elevib with its dev tools
+venv: $(STAMP) ## Create .venv and install the locked versions and elevib
 
-test: $(STAMP) ## Lint and run the whole test suite
+lock: $(STAMP) ## Re-resolve requirements.lock (Python 3.11, Linux, hashes) on purpose
+	$(BIN)/uv pip compile pyproject.toml $(LOCK_EXTRAS:%=--extra %) --python-version 3.11 \
+	  --python-platform linux --generate-hashes --no-emit-package elevib --quiet \
+	  --custom-compile-command 'make lock' -o $(LOCK)
+
+test: $(STAMP) ## Lint, format check and the whole test suite
 	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
 	$(PY) -m pytest
 
 lint: $(STAMP) ## ruff check + format check
@@ -63,53 +75,53 @@ lint: $(STAMP) ## ruff check + format check
 	$(BIN)/ruff format --check .
 
 codegen: $(STAMP) ## Regenerate sim/_kernels.py from the symbolic model
-	$(PY) -m derivation.codegen
+	$(PY) -m elevib.derivation.codegen
 
-# ---- the audit of the paper (issue 2) ---------------------------------------------------------
+# ---- the audit of the paper -------------------------------------------------------------------
 audit: $(AUDIT) ## Audit the paper's equations and claims -> build/tables/audit_*.csv
 
 $(AUDIT) &: $(DERIVATION) | $(STAMP)
-	$(PY) -m derivation.audit
+	$(PY) -m elevib.derivation.audit
 
 model: build/model.json ## Export the derived model (symbolic + Table 1 values) -> build/model.json
 
 build/model.json: $(DERIVATION) reports/model_export.py reports/io.py $(SIM) | $(STAMP)
-	$(PY) -m reports.model_export --out $@
+	$(PY) -m elevib.reports.model_export --out $@
 
-# ---- the report (issue 4) --------------------------------------------------------------------
+# ---- the report -------------------------------------------------------------------------------
 report: $(OUT)/report.html $(OUT)/report.md build/model.json ## Build the report -> build/report/
 	@echo "report: $(OUT)/report.html and $(OUT)/report.md"
 
 $(OUT)/data/%.json: $(SIM) reports/compute.py reports/io.py $(PARAMS_DEP) | $(STAMP)
-	$(PY) -m reports.compute $* $(PARAMS_ARG) --out $(OUT)
+	$(PY) -m elevib.reports.compute $* $(PARAMS_ARG) --out $(OUT)
 
 $(OUT)/data/printed.json: $(DERIVATION) reports/printed_model.py
 
 $(OUT)/data/derivation.json: $(DERIVATION) reports/derivation_doc.py reports/io.py | $(STAMP)
-	$(PY) -m reports.derivation_doc --out $(OUT)
+	$(PY) -m elevib.reports.derivation_doc --out $(OUT)
 
 $(OUT)/results.json: $(DATA) $(OUT)/data/derivation.json $(AUDIT) reports/results.py \
                      $(PARAMS_DEP) | $(STAMP)
-	$(PY) -m reports.results --out $(OUT) $(PARAMS_ARG) --audit build/tables
+	$(PY) -m elevib.reports.results --out $(OUT) $(PARAMS_ARG) --audit build/tables
 
 # All figures in one process (importing matplotlib costs more than drawing one figure); they
 # are redrawn together when any of their data files or the plotting code changes.
-$(FIGS) $(FIGS:.png=.svg) &: $(FIG_DATA) reports/figures.py reports/io.py | $(STAMP)
-	$(PY) -m reports.figures $(FIG_NAMES) --data $(OUT)/data --out $(OUT) > /dev/null
+$(FIGS) $(FIGS:.png=.svg) &: $(FIG_DATA) reports/figures.py reports/io.py $(SIM) | $(STAMP)
+	$(PY) -m elevib.reports.figures $(FIG_NAMES) --data $(OUT)/data --out $(OUT) > /dev/null
 
 $(OUT)/report.md $(OUT)/report.html &: $(OUT)/results.json $(FIGS) $(TEMPLATES) \
                                        reports/render.py | $(STAMP)
-	$(PY) -m reports.render --results $(OUT)/results.json --out $(OUT)
+	$(PY) -m elevib.reports.render --results $(OUT)/results.json --out $(OUT)
 
 readme-figure: build/report/figures/fig10.png ## Refresh the small figure the README shows
 	cp $< templates/readme-fig10.png
 
 check-html: $(OUT)/report.html ## Open the HTML report in headless Chromium, offline, and check it
-	$(PY) -m reports.check_html $(OUT)/report.html --screenshot build/report-screenshot.png
+	$(PY) -m elevib.reports.check_html $(OUT)/report.html --screenshot build/report-screenshot.png
 
 # ---- speed (measured, never asserted in tests) ------------------------------------------------
 bench: $(STAMP) ## Time derivation+audit, the solvers, the sweeps, the CLI and the report
-	$(PY) -m reports.bench
+	$(PY) -m elevib.reports.bench
 
 clean: ## Remove build/
 	rm -rf build

@@ -13,7 +13,7 @@ Both take the transcription (:class:`derivation.paper.Transcription`) as an argu
 corrupted copy can be audited.  Nothing in this module types a paper value: they all come from
 :mod:`derivation.paper`.
 
-``python -m derivation.audit`` writes ``build/tables/audit_equations.csv`` and
+``python -m elevib.derivation.audit`` writes ``build/tables/audit_equations.csv`` and
 ``build/tables/audit_claims.csv``.
 
 How an Eq. (1) line is audited
@@ -44,6 +44,7 @@ from __future__ import annotations
 import math
 import os
 import re
+import sys
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -52,9 +53,9 @@ import pandas as pd
 import sympy as sp
 from sympy.core.function import AppliedUndef
 
-from derivation import paper as _paper
-from derivation.equations import LinearModel, linear_equations, linear_matrices
-from derivation.model import COORDINATE_NAMES, PARAMETERS, q, qd, qdd, u, ud
+from elevib.derivation import paper as _paper
+from elevib.derivation.equations import LinearModel, linear_equations, linear_matrices
+from elevib.derivation.model import COORDINATE_NAMES, PARAMETERS, q, qd, qdd, u, ud
 
 # --------------------------------------------------------------------------------------------------
 # Vocabulary and columns
@@ -109,7 +110,7 @@ CLAIM_COLUMNS: dict[str, str] = {
     "paper": "the printed value in SI units (NaN if the paper prints no number)",
     "ours": "our value in SI units, recomputed from the paper's own inputs (NaN if none)",
     "ratio": "ours / paper (NaN if either is missing or the paper's value is zero), as in the "
-             "report's headline table",
+    "report's headline table",
     "unit": "SI unit of paper and ours",
     "verdict": "one of CLAIM_VERDICTS",
     "explanation": "how ours is obtained and what the comparison shows",
@@ -2420,10 +2421,14 @@ def _csv_bytes(df: pd.DataFrame) -> bytes:
 def write_tables(
     outdir: str | os.PathLike[str] = "build/tables",
     transcription: _paper.Transcription | None = None,
+    equations: pd.DataFrame | None = None,
+    claims: pd.DataFrame | None = None,
 ) -> dict[str, Path]:
     """Write ``audit_equations.csv`` and ``audit_claims.csv`` to ``outdir`` atomically.
 
     The bytes are deterministic (fixed column order, ``\\n`` line ends, 10 significant digits).
+    ``equations`` and ``claims`` are tables already computed by :func:`equation_audit` and
+    :func:`claims_audit` (computed here when not given).
 
     Returns
     -------
@@ -2433,12 +2438,16 @@ def write_tables(
     out = Path(outdir)
     out.mkdir(parents=True, exist_ok=True)
     paths = {"equations": out / "audit_equations.csv", "claims": out / "audit_claims.csv"}
-    _write_atomic(paths["equations"], _csv_bytes(equation_audit(transcription)))
-    _write_atomic(paths["claims"], _csv_bytes(claims_audit(transcription)))
+    if equations is None:
+        equations = equation_audit(transcription)
+    if claims is None:
+        claims = claims_audit(transcription)
+    _write_atomic(paths["equations"], _csv_bytes(equations))
+    _write_atomic(paths["claims"], _csv_bytes(claims))
     return paths
 
 
 if __name__ == "__main__":  # pragma: no cover
-    written = write_tables(Path(__file__).resolve().parent.parent / "build" / "tables")
+    written = write_tables(sys.argv[1] if len(sys.argv) > 1 else "build/tables")
     for kind, p in written.items():
         print(f"wrote {kind}: {p}")

@@ -1,6 +1,7 @@
 """Generate the numeric kernels of :mod:`sim` from the symbolic model (PyDy-style code generation).
 
-``python -m derivation.codegen`` (or ``make codegen``) writes ``sim/_kernels.py``: plain NumPy
+``python -m elevib.derivation.codegen`` (or ``make codegen``) writes ``sim/_kernels.py``:
+plain NumPy
 functions with common subexpressions eliminated, whose docstrings give the argument order.  The file
 is committed so that simulating never imports SymPy; ``tests/test_codegen.py`` regenerates it in
 memory and fails if the committed file is stale.
@@ -13,20 +14,24 @@ from __future__ import annotations
 
 import hashlib
 import sys
+from importlib import resources
 from pathlib import Path
 
 import sympy as sp
 from sympy.printing.pycode import pycode
 
-from derivation.equations import linear_matrices
-from derivation.model import INPUT_NAMES, PARAMETERS, h
-from derivation.state_space import OUTPUT_NAMES, STATE_NAMES, state_space
+from elevib.derivation.equations import linear_matrices
+from elevib.derivation.model import INPUT_NAMES, PARAMETERS, h
+from elevib.derivation.state_space import OUTPUT_NAMES, STATE_NAMES, state_space
 
-TARGET = Path(__file__).resolve().parent.parent / "sim" / "_kernels.py"
+# The generated file lives in the source tree of ``elevib.sim`` (an editable install resolves it
+# there); codegen is a developer's step, never run from an installed wheel.
+TARGET = Path(str(resources.files("elevib.sim").joinpath("_kernels.py")))
 
 
-def _function_source(name: str, args: tuple[sp.Symbol, ...], matrices: dict[str, sp.Matrix],
-                     doc: str) -> str:
+def _function_source(
+    name: str, args: tuple[sp.Symbol, ...], matrices: dict[str, sp.Matrix], doc: str
+) -> str:
     """Source of one function returning ``matrices`` (a tuple, in the dict's order)."""
     exprs = [e for m in matrices.values() for e in m]
     replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("_x"), order="canonical")
@@ -60,11 +65,14 @@ def generate() -> str:
     names = tuple(str(p) for p in PARAMETERS)
     body = [
         _function_source(
-            "linear_matrices", PARAMETERS, lm.as_dict(),
+            "linear_matrices",
+            PARAMETERS,
+            lm.as_dict(),
             "Matrices of M P'' + R P' + K P = Ku u + Cu u' (Eq. 2, as derived), SI units.",
         ),
         _function_source(
-            "state_space", (*PARAMETERS, h),
+            "state_space",
+            (*PARAMETERS, h),
             {"A": ss.A, "B": ss.B, "C": ss.C, "D": ss.D, "E": ss.E},
             "State space X' = A X + B u, Y = C X + D u + E u', with X = [P, P' - M^-1 Cu u].\n\n"
             "    ``h`` is the height above the centroid of the acceleration output ``a_h``.",

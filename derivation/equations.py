@@ -20,7 +20,7 @@ from functools import cache
 
 import sympy as sp
 
-from derivation.model import (
+from elevib.derivation.model import (
     COORDINATES,
     Model,
     build_model,
@@ -75,10 +75,22 @@ def energies(model: Model | None = None) -> Energies:
         if b.frame is not None:
             w = b.frame.ang_vel_in(N)
             T += b.inertia * w.dot(w) / 2
-    V = sum((e.coefficient * elongation(model, e) ** 2 / 2
-             for e in model.elements if e.kind == "spring"), sp.S.Zero)
-    D = sum((e.coefficient * elongation(model, e).diff(t) ** 2 / 2
-             for e in model.elements if e.kind == "damper"), sp.S.Zero)
+    V = sum(
+        (
+            e.coefficient * elongation(model, e) ** 2 / 2
+            for e in model.elements
+            if e.kind == "spring"
+        ),
+        sp.S.Zero,
+    )
+    D = sum(
+        (
+            e.coefficient * elongation(model, e).diff(t) ** 2 / 2
+            for e in model.elements
+            if e.kind == "damper"
+        ),
+        sp.S.Zero,
+    )
     return Energies(sp.expand(T), V, D)
 
 
@@ -129,8 +141,9 @@ def dalembert_equations() -> tuple[sp.Expr, ...]:
         eqs[b.name] = b.mass * a_G.dot(N.x) - fx
         if b.frame is not None:
             axis = -N.y
-            moment = sum((p.pos_from(b.position).cross(f).dot(axis) for p, f in forces[b.name]),
-                         sp.S.Zero)
+            moment = sum(
+                (p.pos_from(b.position).cross(f).dot(axis) for p, f in forces[b.name]), sp.S.Zero
+            )
             alpha = b.frame.ang_acc_in(N).dot(axis)
             eqs[b.name + " rotation"] = b.inertia * alpha - moment
     order = ["cabin", "cabin rotation", "roller 1", "roller 2", "roller 3", "roller 4"]

@@ -25,8 +25,8 @@ from functools import cache
 
 import sympy as sp
 
-from derivation.equations import linear_matrices
-from derivation.model import COORDINATE_NAMES, INPUT_NAMES, c1, h, k1, q, qd, u, ud
+from elevib.derivation.equations import linear_matrices
+from elevib.derivation.model import COORDINATE_NAMES, INPUT_NAMES, c1, h, k1, q, qd, u, ud
 
 #: State names, in the order of ``X``.
 STATE_NAMES = tuple(COORDINATE_NAMES) + tuple(f"z_{n}" for n in COORDINATE_NAMES)
@@ -66,7 +66,7 @@ class StateSpace:
 
 def output_expressions() -> sp.Matrix:
     """Outputs in terms of ``P, P', P'', u, u'`` (plain symbols), in :data:`OUTPUT_NAMES` order."""
-    from derivation.model import qdd
+    from elevib.derivation.model import qdd
 
     contact = [k1 * (u[i] - q[2 + i]) + c1 * (ud[i] - qd[2 + i]) for i in range(4)]
     return sp.Matrix([*q, *qd, qdd[0], qdd[1], qdd[0] - h * qdd[1], *contact])
@@ -75,7 +75,7 @@ def output_expressions() -> sp.Matrix:
 @cache
 def state_space() -> StateSpace:
     """Build the symbolic state-space model from the Lagrange matrices."""
-    from derivation.model import qdd
+    from elevib.derivation.model import qdd
 
     lm = linear_matrices()
     Minv = sp.diag(*[1 / lm.M[i, i] for i in range(lm.M.shape[0])])
@@ -92,8 +92,9 @@ def state_space() -> StateSpace:
     Y = Y.subs(dict(zip(qd, qd_of, strict=True)))
     X = sp.Matrix.vstack(q, z)
     C, D, E = (Y.jacobian(v).applyfunc(sp.factor_terms) for v in (X, u, ud))
-    return StateSpace(A=A.applyfunc(sp.factor_terms), B=B.applyfunc(sp.factor_terms), C=C, D=D,
-                      E=E, G=G)
+    return StateSpace(
+        A=A.applyfunc(sp.factor_terms), B=B.applyfunc(sp.factor_terms), C=C, D=D, E=E, G=G
+    )
 
 
 __all__ = ["INPUT_NAMES", "OUTPUT_NAMES", "STATE_NAMES", "StateSpace", "state_space"]

@@ -18,7 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parent.parent
+# The benchmark times the repository's own Makefile targets: it runs from the repository root.
+ROOT = Path.cwd()
 PY = sys.executable
 
 
@@ -43,9 +44,11 @@ def _best(f, repeat: int = 5, number: int = 1) -> float:
 
 def bench_derivation() -> dict:
     """Cold time of the whole derivation (both methods, proof) and the audit, new process."""
-    code = ("import derivation.audit as a, derivation.equations as e; "
-            "e.linear_matrices('lagrange'); e.linear_matrices('dalembert'); "
-            "a.equation_audit(); a.claims_audit()")
+    code = (
+        "import elevib.derivation.audit as a, elevib.derivation.equations as e; "
+        "e.linear_matrices('lagrange'); e.linear_matrices('dalembert'); "
+        "a.equation_audit(); a.claims_audit()"
+    )
     return {"derivation_and_audit_cold_s": _wall([PY, "-c", code])}
 
 
@@ -54,11 +57,11 @@ def bench_solvers() -> dict:
     from scipy.integrate import solve_ivp
     from scipy.signal import lsim
 
-    from sim.excitation import rail_inputs
-    from sim.params import load_parameters
-    from sim.reference import reference_response
-    from sim.solver import sample_input, simulate, time_grid
-    from sim.system import LinearSystem
+    from elevib.sim.excitation import rail_inputs
+    from elevib.sim.params import load_parameters
+    from elevib.sim.reference import reference_response
+    from elevib.sim.solver import sample_input, simulate, time_grid
+    from elevib.sim.system import LinearSystem
 
     p = load_parameters()
     u = rail_inputs("stepped", "unilateral", 1e-3, p, 20.0, 1000.0)
@@ -81,26 +84,33 @@ def bench_solvers() -> dict:
     def with_rk45():
         def f(tt, xx):
             return A @ xx + B @ u(np.array([tt]))[:, 0]
+
         return C @ solve_ivp(f, (0, 20.0), np.zeros(12), method="RK45", t_eval=t).y
 
     out = {}
-    for name, fn, rep in (("elevib_lapack", lambda: ours("lapack"), 7),
-                          ("elevib_lfilter", lambda: ours("lfilter"), 7),
-                          ("scipy_lsim", with_lsim, 3), ("scipy_solve_ivp_RK45", with_rk45, 1)):
+    for name, fn, rep in (
+        ("elevib_lapack", lambda: ours("lapack"), 7),
+        ("elevib_lfilter", lambda: ours("lfilter"), 7),
+        ("scipy_lsim", with_lsim, 3),
+        ("scipy_solve_ivp_RK45", with_rk45, 1),
+    ):
         y = fn()
-        out[name] = {"time_s": _best(fn, repeat=rep),
-                     "max_error_rel": float(np.max(np.abs(y - ref)) / scale)}
+        out[name] = {
+            "time_s": _best(fn, repeat=rep),
+            "max_error_rel": float(np.max(np.abs(y - ref)) / scale),
+        }
     best_ours = min(out["elevib_lapack"]["time_s"], out["elevib_lfilter"]["time_s"])
     out["speedup_vs_lsim"] = out["scipy_lsim"]["time_s"] / best_ours
     out["speedup_vs_solve_ivp"] = out["scipy_solve_ivp_RK45"]["time_s"] / best_ours
-    out["speedup_vs_lsim_lapack_engine"] = (out["scipy_lsim"]["time_s"]
-                                            / out["elevib_lapack"]["time_s"])
+    out["speedup_vs_lsim_lapack_engine"] = (
+        out["scipy_lsim"]["time_s"] / out["elevib_lapack"]["time_s"]
+    )
     return out
 
 
 def bench_sweeps() -> dict:
     """All sweeps behind Figs. 10-14 of the report, in one process on one core."""
-    from reports.compute import (
+    from elevib.reports.compute import (
         AMPLITUDES_MM,
         DISTRIBUTION,
         H_REF,
@@ -109,14 +119,17 @@ def bench_sweeps() -> dict:
         SPACINGS,
         VELOCITIES,
     )
-    from sim.params import load_parameters
-    from sim.run import EXCITATIONS
-    from sim.sweep import sweep_array
+    from elevib.sim.params import load_parameters
+    from elevib.sim.run import EXCITATIONS
+    from elevib.sim.sweep import sweep_array
 
     p = load_parameters()
     jobs = [("amplitude", AMPLITUDES_MM, ex) for ex in EXCITATIONS]
-    jobs += [("velocity", VELOCITIES, "stepped"), ("load", LOADS, "stepped"),
-             ("spacing", SPACINGS, "stepped")]
+    jobs += [
+        ("velocity", VELOCITIES, "stepped"),
+        ("load", LOADS, "stepped"),
+        ("spacing", SPACINGS, "stepped"),
+    ]
     jobs += [("k2", K2_VALUES, ex) for ex in EXCITATIONS]
     n = sum(v.size for _, v, _ in jobs)
     t0 = time.perf_counter()
@@ -126,18 +139,39 @@ def bench_sweeps() -> dict:
     sweep_array("k2", K2_VALUES[:3], params=p, engine="lfilter")  # warm-up of our own code
     t0 = time.perf_counter()
     for var, vals, ex in jobs:
-        sweep_array(var, vals, excitation=ex, distribution=DISTRIBUTION, amplitude=H_REF,
-                    params=p, engine="lfilter")
+        sweep_array(
+            var,
+            vals,
+            excitation=ex,
+            distribution=DISTRIBUTION,
+            amplitude=H_REF,
+            params=p,
+            engine="lfilter",
+        )
     dt = time.perf_counter() - t0
-    return {"responses": n, "time_s": dt, "per_response_ms": dt / n * 1e3,
-            "scipy_signal_import_s": t_import, "time_with_import_s": dt + t_import}
+    return {
+        "responses": n,
+        "time_s": dt,
+        "per_response_ms": dt / n * 1e3,
+        "scipy_signal_import_s": t_import,
+        "time_with_import_s": dt + t_import,
+    }
 
 
 def bench_cli() -> dict:
     """``elevib simulate ... --json`` from process start to printed JSON."""
     exe = str(Path(PY).with_name("elevib"))
-    cmd = [exe, "simulate", "--excitation", "stepped", "--amplitude-mm", "1",
-           "--distribution", "unilateral", "--json"]
+    cmd = [
+        exe,
+        "simulate",
+        "--excitation",
+        "stepped",
+        "--amplitude-mm",
+        "1",
+        "--distribution",
+        "unilateral",
+        "--json",
+    ]
     return {"elevib_simulate_s": _wall(cmd, repeat=5)}
 
 
@@ -147,33 +181,47 @@ def bench_report() -> dict:
     shutil.rmtree(ROOT / "build" / "tables", ignore_errors=True)
     env = dict(os.environ)
     t0 = time.perf_counter()
-    subprocess.run(["make", "-s", "report"], cwd=ROOT, check=True, stdout=subprocess.DEVNULL,
-                   env=env)
+    subprocess.run(
+        ["make", "-s", "report"], cwd=ROOT, check=True, stdout=subprocess.DEVNULL, env=env
+    )
     clean = time.perf_counter() - t0
     t0 = time.perf_counter()
-    subprocess.run(["make", "-s", "-j2", "report"], cwd=ROOT, check=True,
-                   stdout=subprocess.DEVNULL, env=env)
+    subprocess.run(
+        ["make", "-s", "-j2", "report"], cwd=ROOT, check=True, stdout=subprocess.DEVNULL, env=env
+    )
     rerun = time.perf_counter() - t0
     shutil.rmtree(ROOT / "build" / "report", ignore_errors=True)
     t0 = time.perf_counter()
-    subprocess.run(["make", "-s", "-j2", "report"], cwd=ROOT, check=True,
-                   stdout=subprocess.DEVNULL, env=env)
+    subprocess.run(
+        ["make", "-s", "-j2", "report"], cwd=ROOT, check=True, stdout=subprocess.DEVNULL, env=env
+    )
     parallel = time.perf_counter() - t0
-    return {"clean_make_report_s": clean, "rerun_nothing_changed_s": rerun,
-            "clean_make_j2_report_s": parallel}
+    return {
+        "clean_make_report_s": clean,
+        "rerun_nothing_changed_s": rerun,
+        "clean_make_j2_report_s": parallel,
+    }
 
 
-TARGETS = {"derivation": (bench_derivation, 2.0), "solvers": (bench_solvers, None),
-           "sweeps": (bench_sweeps, 2.0), "cli": (bench_cli, 0.5), "report": (bench_report, None)}
+TARGETS = {
+    "derivation": (bench_derivation, 2.0),
+    "solvers": (bench_solvers, None),
+    "sweeps": (bench_sweeps, 2.0),
+    "cli": (bench_cli, 0.5),
+    "report": (bench_report, None),
+}
 
 
 def main(argv: list[str] | None = None) -> int:
     """Run the benchmarks; ``--only NAME`` runs one."""
-    from reports.io import write_json
-    from sim import _alloc
+    if not (ROOT / "Makefile").is_file():
+        print("elevib bench: run it from the repository root (make bench)", file=sys.stderr)
+        return 2
+    from elevib.reports.io import write_json
+    from elevib.sim import _alloc
 
     _alloc.tune()
-    ap = argparse.ArgumentParser(prog="python -m reports.bench", description=__doc__)
+    ap = argparse.ArgumentParser(prog="python -m elevib.reports.bench", description=__doc__)
     ap.add_argument("--only", choices=sorted(TARGETS), action="append")
     args = ap.parse_args(argv)
     results = {}
@@ -194,15 +242,19 @@ def _print_table(r: dict) -> None:
     if "solvers" in r:
         s = r["solvers"]
         for k in ("elevib_lapack", "elevib_lfilter", "scipy_lsim", "scipy_solve_ivp_RK45"):
-            lines.append(f"| 20 s @ 1 kHz, {k} | {s[k]['time_s'] * 1e3:.1f} ms, error "
-                         f"{s[k]['max_error_rel']:.1e} | |")
+            lines.append(
+                f"| 20 s @ 1 kHz, {k} | {s[k]['time_s'] * 1e3:.1f} ms, error "
+                f"{s[k]['max_error_rel']:.1e} | |"
+            )
         lines.append(f"| speed-up vs lsim | {s['speedup_vs_lsim']:.1f}x | >= 5x |")
         lines.append(f"| speed-up vs solve_ivp RK45 | {s['speedup_vs_solve_ivp']:.0f}x | >= 100x |")
     if "sweeps" in r:
         w = r["sweeps"]
-        lines.append(f"| sweeps of Figs. 10-14 ({w['responses']} responses) | {w['time_s']:.2f} s"
-                     f" ({w['per_response_ms']:.2f} ms each; {w['time_with_import_s']:.2f} s "
-                     "with the scipy.signal import) | < 2 s |")
+        lines.append(
+            f"| sweeps of Figs. 10-14 ({w['responses']} responses) | {w['time_s']:.2f} s"
+            f" ({w['per_response_ms']:.2f} ms each; {w['time_with_import_s']:.2f} s "
+            "with the scipy.signal import) | < 2 s |"
+        )
     if "cli" in r:
         c = r["cli"]["elevib_simulate_s"]
         lines.append(f"| elevib simulate --json | {c:.2f} s | < 0.5 s |")

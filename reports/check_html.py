@@ -1,6 +1,7 @@
 """Open the HTML report in headless Chromium with the network cut off, and check it as a reader.
 
-``python -m reports.check_html build/report/report.html --screenshot build/report-screenshot.png``
+``python -m elevib.reports.check_html build/report/report.html \
+--screenshot build/report-screenshot.png``
 
 A copy of the report with a probe script in its ``<head>`` is written beside it (so relative
 figure paths resolve), loaded with ``--dump-dom``, and removed.  The probe records every error
@@ -61,10 +62,18 @@ window.addEventListener('load', function () {
 
 #: Flags that keep Chromium off every network (as in this project's environment notes).
 FLAGS = [
-    "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-    "--disable-background-networking", "--disable-component-update", "--disable-sync",
-    "--disable-extensions", "--host-resolver-rules=MAP * ~NOTFOUND",
-    "--proxy-server=http://127.0.0.1:9", "--allow-file-access-from-files",
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--disable-extensions",
+    "--host-resolver-rules=MAP * ~NOTFOUND",
+    "--proxy-server=http://127.0.0.1:9",
+    "--allow-file-access-from-files",
 ]
 
 
@@ -86,8 +95,9 @@ def static_check(html: str) -> list[str]:
             problems.append(f"remote reference {url}")
         if url.startswith("/") or re.match(r"(?i)^file:", url):
             problems.append(f"absolute path {url}")
-    if re.search(r"(?i)@import\s+url\(\s*['\"]?https?:", html) or \
-            re.search(r"(?i)url\(\s*['\"]?https?:", html):
+    if re.search(r"(?i)@import\s+url\(\s*['\"]?https?:", html) or re.search(
+        r"(?i)url\(\s*['\"]?https?:", html
+    ):
         problems.append("remote url() in CSS")
     return problems
 
@@ -103,30 +113,54 @@ def probe(report: Path, chromium: str, timeout: float = 60.0) -> dict:
         fh.write(probed)
     try:
         with tempfile.TemporaryDirectory() as profile:
-            cmd = [chromium, *FLAGS, f"--user-data-dir={profile}", "--virtual-time-budget=5000",
-                   "--dump-dom", Path(tmp).resolve().as_uri()]
+            cmd = [
+                chromium,
+                *FLAGS,
+                f"--user-data-dir={profile}",
+                "--virtual-time-budget=5000",
+                "--dump-dom",
+                Path(tmp).resolve().as_uri(),
+            ]
             out = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
     finally:
         Path(tmp).unlink(missing_ok=True)
     m = re.search(r'<pre id="elevib-check">(.*?)</pre>', out.stdout, flags=re.S)
     if not m:
-        raise RuntimeError("the probe did not report (page did not load?): "
-                           + out.stderr.strip()[-500:])
-    text = m.group(1).replace("&quot;", '"').replace("&amp;", "&").replace("&lt;", "<") \
+        raise RuntimeError(
+            "the probe did not report (page did not load?): " + out.stderr.strip()[-500:]
+        )
+    text = (
+        m.group(1)
+        .replace("&quot;", '"')
+        .replace("&amp;", "&")
+        .replace("&lt;", "<")
         .replace("&gt;", ">")
+    )
     return json.loads(text)
 
 
-def screenshot(report: Path, chromium: str, out: Path, width: int = 1280,
-               height: int = 2400) -> Path:
+def screenshot(
+    report: Path, chromium: str, out: Path, width: int = 1280, height: int = 2400
+) -> Path:
     """Save a PNG screenshot of the report's first ``height`` pixels."""
     out.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory() as profile:
-        subprocess.run([chromium, *FLAGS, f"--user-data-dir={profile}",
-                        "--hide-scrollbars", f"--window-size={width},{height}",
-                        "--virtual-time-budget=5000", f"--screenshot={out.resolve()}",
-                        report.resolve().as_uri()], capture_output=True, text=True,
-                       timeout=60, check=True)
+        subprocess.run(
+            [
+                chromium,
+                *FLAGS,
+                f"--user-data-dir={profile}",
+                "--hide-scrollbars",
+                f"--window-size={width},{height}",
+                "--virtual-time-budget=5000",
+                f"--screenshot={out.resolve()}",
+                report.resolve().as_uri(),
+            ],
+            capture_output=True,
+            text=True,
+            timeout=60,
+            check=True,
+        )
     return out
 
 
@@ -150,7 +184,7 @@ def check(report: Path, chromium: str) -> tuple[dict, list[str]]:
 
 def main(argv: list[str] | None = None) -> int:
     """Command line; see the module docstring."""
-    ap = argparse.ArgumentParser(prog="python -m reports.check_html", description=__doc__)
+    ap = argparse.ArgumentParser(prog="python -m elevib.reports.check_html", description=__doc__)
     ap.add_argument("report", type=Path)
     ap.add_argument("--screenshot", type=Path)
     args = ap.parse_args(argv)

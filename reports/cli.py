@@ -14,14 +14,16 @@ from pathlib import Path
 
 EXAMPLES = {
     "audit": "  elevib audit                      # Markdown tables of the audit\n"
-             "  elevib audit --out build/tables   # also write the two CSV files",
+    "  elevib audit --out build/tables   # also write the two CSV files",
     "simulate": "  elevib simulate --excitation stepped --amplitude-mm 1 "
-                "--distribution unilateral\n"
-                "  elevib simulate --excitation sinusoidal --velocity 4 --json\n"
-                "  elevib simulate --params my_elevator.toml --out series.csv",
+    "--distribution unilateral\n"
+    "  elevib simulate --excitation sinusoidal --velocity 4 --json\n"
+    "  elevib simulate --params my_elevator.toml --out series.csv",
     "modes": "  elevib modes\n  elevib modes --params my_elevator.toml --json",
+    "report": "  elevib report --out my-report\n"
+    "  elevib report --out my-report --params my_elevator.toml",
     "sweep": "  elevib sweep k2 --from 60 --to 150 --step 10 --excitation stepped\n"
-             "  elevib sweep velocity --from 3.25 --to 5 --step 0.25 --json",
+    "  elevib sweep velocity --from 3.25 --to 5 --step 0.25 --json",
 }
 
 
@@ -61,32 +63,47 @@ def _parser() -> argparse.ArgumentParser:
     ap = _Parser(
         prog="elevib",
         description="Horizontal vibration of a high-speed elevator on four roller guide shoes "
-                    "(Song et al., JMST 37 (2023) 643-653): derived, audited, simulated.",
+        "(Song et al., JMST 37 (2023) 643-653): derived, audited, simulated.",
         epilog="examples:\n" + "\n".join(EXAMPLES.values()),
-        formatter_class=argparse.RawDescriptionHelpFormatter)
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     ap.add_argument("--version", action="version", version=f"elevib {ver}")
     ap.add_argument("-q", "--quiet", action="store_true", help="print only results and errors")
     ap.add_argument("-v", "--verbose", action="store_true", help="also print what is done")
     sub = ap.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
-    def add(name: str, help_: str) -> argparse.ArgumentParser:
-        return sub.add_parser(name, help=help_, description=help_,
-                              epilog="examples:\n" + EXAMPLES[name],
-                              formatter_class=argparse.RawDescriptionHelpFormatter)
+    def add(name: str, help_: str, examples: str | None = None) -> argparse.ArgumentParser:
+        return sub.add_parser(
+            name,
+            help=help_,
+            description=help_,
+            epilog="examples:\n" + (examples if examples is not None else EXAMPLES[name]),
+            formatter_class=argparse.RawDescriptionHelpFormatter,
+        )
 
     a = add("audit", "audit the paper's printed equations and claims against the derivation")
     a.add_argument("--out", type=Path, help="folder for audit_equations.csv and audit_claims.csv")
 
     s = add("simulate", "simulate one case and print its ride-quality metrics")
-    s.add_argument("--excitation", default="stepped",
-                   choices=("sinusoidal", "triangular", "stepped", "pulsed"))
-    s.add_argument("--distribution", default="unilateral",
-                   choices=("parallel", "symmetrical", "unilateral"))
-    s.add_argument("--amplitude-mm", type=_float_in("--amplitude-mm", 0.0, 100.0), default=1.0,
-                   help="rail amplitude H [mm], 0-100 (default 1)")
+    s.add_argument(
+        "--excitation", default="stepped", choices=("sinusoidal", "triangular", "stepped", "pulsed")
+    )
+    s.add_argument(
+        "--distribution", default="unilateral", choices=("parallel", "symmetrical", "unilateral")
+    )
+    s.add_argument(
+        "--amplitude-mm",
+        type=_float_in("--amplitude-mm", 0.0, 100.0),
+        default=1.0,
+        help="rail amplitude H [mm], 0-100 (default 1)",
+    )
     _common(s)
-    s.add_argument("--height", type=_float_in("--height", -100.0, 100.0), default=0.0,
-                   help="height above the centroid of the acceleration output [m] (default 0)")
+    s.add_argument(
+        "--height",
+        type=_float_in("--height", -100.0, 100.0),
+        default=0.0,
+        help="height above the centroid of the acceleration output [m] (default 0)",
+    )
     s.add_argument("--initial-state", default="rest", choices=("rest", "static", "periodic"))
     s.add_argument("--out", type=Path, help="write the time series (CSV) to this file")
     s.add_argument("--json", action="store_true", help="print JSON")
@@ -95,50 +112,86 @@ def _parser() -> argparse.ArgumentParser:
     m.add_argument("--params", type=Path, help="parameter file (TOML, paper units)")
     m.add_argument("--json", action="store_true", help="print JSON")
 
+    rp = add("report", "build the whole report (HTML, Markdown, figures, data) into a folder")
+    rp.add_argument("--out", type=Path, required=True, help="folder for the report")
+    rp.add_argument("--params", type=Path, help="parameter file (TOML, paper units)")
+
     w = add("sweep", "vary one quantity and print the peak-to-peak metric for each value")
     w.add_argument("variable", choices=("amplitude", "velocity", "load", "spacing", "k2"))
     w.add_argument("--from", dest="start", type=float, required=True)
     w.add_argument("--to", dest="stop", type=float, required=True)
     w.add_argument("--step", type=_float_in("--step", 0.0, 1e9, lo_open=True), required=True)
-    w.add_argument("--excitation", default="stepped",
-                   choices=("sinusoidal", "triangular", "stepped", "pulsed"))
-    w.add_argument("--distribution", default="unilateral",
-                   choices=("parallel", "symmetrical", "unilateral"))
+    w.add_argument(
+        "--excitation", default="stepped", choices=("sinusoidal", "triangular", "stepped", "pulsed")
+    )
+    w.add_argument(
+        "--distribution", default="unilateral", choices=("parallel", "symmetrical", "unilateral")
+    )
     w.add_argument("--amplitude-mm", type=_float_in("--amplitude-mm", 0.0, 100.0), default=1.0)
     _common(w)
     w.add_argument("--json", action="store_true", help="print JSON")
+    for module in _subcommand_modules():
+        module.register(add)
     return ap
+
+
+# Subcommands that live in a module of their own.  Each module defines ``register(add)``, which
+# adds its parsers with ``add(name, help, examples)`` (keep that module's imports light: it is
+# imported on every call of ``elevib``), and ``COMMANDS``, ``{name: run(args) -> int}``.
+SUBCOMMAND_MODULES: tuple[str, ...] = ()
+
+
+def _subcommand_modules():
+    import importlib
+
+    return [importlib.import_module(name) for name in SUBCOMMAND_MODULES]
 
 
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--params", type=Path, help="parameter file (TOML, paper units)")
-    p.add_argument("--velocity", type=_float_in("--velocity", 0.0, 20.0, lo_open=True),
-                   help="running velocity v0 [m/s], (0, 20] (default: parameter file)")
-    p.add_argument("--duration", type=_float_in("--duration", 0.0, 3600.0, lo_open=True),
-                   default=20.0, help="record length [s], (0, 3600] (default 20)")
-    p.add_argument("--fs", type=_float_in("--fs", 0.0, 1e6, lo_open=True), default=1000.0,
-                   help="sampling rate [Hz] (default 1000)")
+    p.add_argument(
+        "--velocity",
+        type=_float_in("--velocity", 0.0, 20.0, lo_open=True),
+        help="running velocity v0 [m/s], (0, 20] (default: parameter file)",
+    )
+    p.add_argument(
+        "--duration",
+        type=_float_in("--duration", 0.0, 3600.0, lo_open=True),
+        default=20.0,
+        help="record length [s], (0, 3600] (default 20)",
+    )
+    p.add_argument(
+        "--fs",
+        type=_float_in("--fs", 0.0, 1e6, lo_open=True),
+        default=1000.0,
+        help="sampling rate [Hz] (default 1000)",
+    )
     p.add_argument("--metric", default="literal", choices=("literal", "iso_max", "a95"))
     p.add_argument("--weighting", default="none", choices=("none", "wd"))
 
 
 def _params(path: Path | None, velocity: float | None):
-    from sim.params import load_parameters
+    from elevib.sim.params import load_parameters
 
     p = load_parameters(path)
     return p.replace(v0=velocity) if velocity is not None else p
 
 
 def _settings(args):
-    from sim.run import Settings
+    from elevib.sim.run import Settings
 
-    return Settings(duration=args.duration, fs=args.fs, metric=args.metric,
-                    weighting=args.weighting, height=getattr(args, "height", 0.0),
-                    initial_state=getattr(args, "initial_state", "rest"))
+    return Settings(
+        duration=args.duration,
+        fs=args.fs,
+        metric=args.metric,
+        weighting=args.weighting,
+        height=getattr(args, "height", 0.0),
+        initial_state=getattr(args, "initial_state", "rest"),
+    )
 
 
 def cmd_audit(args) -> int:
-    from derivation import audit
+    from elevib.derivation import audit
 
     eq, cl = audit.equation_audit(), audit.claims_audit()
     if args.out:
@@ -147,23 +200,50 @@ def cmd_audit(args) -> int:
     return 0
 
 
+def cmd_report(args) -> int:
+    from elevib.reports.pipeline import build_report
+
+    def progress(step: str) -> None:
+        if args.verbose:
+            print(f"elevib report: {step}", file=sys.stderr)
+
+    html = build_report(args.out, args.params, progress=progress)
+    if not args.quiet:
+        print(f"report: {html}")
+    return 0
+
+
 def cmd_simulate(args) -> int:
-    from sim import metrics as mt
-    from sim.run import LIMIT, metric, response
+    from elevib.sim import metrics as mt
+    from elevib.sim.run import LIMIT, metric, response
 
     p = _params(args.params, args.velocity)
     s = _settings(args)
     if args.out is not None:
         _check_writable(args.out)
     outs = ("a_h", "x", "theta", "F1", "F2", "F3", "F4")
-    r = response(p, args.excitation, args.distribution, args.amplitude_mm * 1e-3, s,
-                 outputs=outs, final_state=False)
+    r = response(
+        p,
+        args.excitation,
+        args.distribution,
+        args.amplitude_mm * 1e-3,
+        s,
+        outputs=outs,
+        final_state=False,
+    )
     a = r["a_h"]
     res = {
-        "case": {"excitation": args.excitation, "distribution": args.distribution,
-                 "amplitude_mm": args.amplitude_mm, "velocity_m_s": p.v0,
-                 "duration_s": s.duration, "fs_Hz": s.fs, "height_m": s.height,
-                 "initial_state": s.initial_state, "params": str(args.params or "Table 1")},
+        "case": {
+            "excitation": args.excitation,
+            "distribution": args.distribution,
+            "amplitude_mm": args.amplitude_mm,
+            "velocity_m_s": p.v0,
+            "duration_s": s.duration,
+            "fs_Hz": s.fs,
+            "height_m": s.height,
+            "initial_state": s.initial_state,
+            "params": str(args.params or "Table 1"),
+        },
         "metric": {"name": s.metric, "weighting": s.weighting, "value_m_s2": metric(a, s)},
         "peak_to_peak_literal_m_s2": mt.peak_to_peak_literal(a),
         "iso18738_max_peak_to_peak_m_s2": _or_nan(mt.max_peak_to_peak, a),
@@ -174,20 +254,26 @@ def cmd_simulate(args) -> int:
         "max_contact_force_change_N": float(max(abs(r[f"F{i}"]).max() for i in range(1, 5))),
     }
     if args.out is not None:
-        from reports.io import write_csv
+        from elevib.reports.io import write_csv
 
         write_csv(args.out, {"t_s": r.t, **{n: r[n] for n in outs}})
     if args.json:
         print(json.dumps(_finite(res), indent=1, sort_keys=True))
     else:
         c = res["case"]
-        print(f"{c['excitation']} rail, {c['distribution']}, H = {c['amplitude_mm']:g} mm, "
-              f"v0 = {c['velocity_m_s']:g} m/s, {c['duration_s']:g} s at {c['fs_Hz']:g} Hz")
-        print(f"  {s.metric} peak-to-peak ({s.weighting}): {res['metric']['value_m_s2']:.4f} "
-              f"m/s^2 (limit {LIMIT:.2f}: {'EXCEEDED' if res['exceeds_limit'] else 'ok'})")
-        print(f"  literal max-min: {res['peak_to_peak_literal_m_s2']:.4f} m/s^2; "
-              f"ISO 18738 max pk-pk: {res['iso18738_max_peak_to_peak_m_s2']:.4f}; "
-              f"A95: {res['iso18738_a95_m_s2']:.4f}")
+        print(
+            f"{c['excitation']} rail, {c['distribution']}, H = {c['amplitude_mm']:g} mm, "
+            f"v0 = {c['velocity_m_s']:g} m/s, {c['duration_s']:g} s at {c['fs_Hz']:g} Hz"
+        )
+        print(
+            f"  {s.metric} peak-to-peak ({s.weighting}): {res['metric']['value_m_s2']:.4f} "
+            f"m/s^2 (limit {LIMIT:.2f}: {'EXCEEDED' if res['exceeds_limit'] else 'ok'})"
+        )
+        print(
+            f"  literal max-min: {res['peak_to_peak_literal_m_s2']:.4f} m/s^2; "
+            f"ISO 18738 max pk-pk: {res['iso18738_max_peak_to_peak_m_s2']:.4f}; "
+            f"A95: {res['iso18738_a95_m_s2']:.4f}"
+        )
         if args.out is not None and not args.quiet:
             print(f"  time series written to {args.out}")
     return 0
@@ -209,29 +295,41 @@ def _finite(obj):
 
 
 def cmd_modes(args) -> int:
-    from sim.modal import modes
+    from elevib.sim.modal import modes
 
     p = _params(args.params, None)
     ms = modes(p)
-    rows = [{"index": m.index, "name": m.name, "f_undamped_Hz": m.f_undamped,
-             "f_damped_Hz": m.f_damped, "zeta": m.zeta,
-             "shape": [float(v) for v in m.shape.real]} for m in ms]
+    rows = [
+        {
+            "index": m.index,
+            "name": m.name,
+            "f_undamped_Hz": m.f_undamped,
+            "f_damped_Hz": m.f_damped,
+            "zeta": m.zeta,
+            "shape": [float(v) for v in m.shape.real],
+        }
+        for m in ms
+    ]
     if args.json:
         print(json.dumps(rows, indent=1))
     else:
-        print(f"{'#':>2}  {'mode':34s} {'f_undamped':>11s} {'f_damped':>9s} {'zeta':>7s}   "
-              "shape [x, theta, x1, x2, x3, x4]")
+        print(
+            f"{'#':>2}  {'mode':34s} {'f_undamped':>11s} {'f_damped':>9s} {'zeta':>7s}   "
+            "shape [x, theta, x1, x2, x3, x4]"
+        )
         for r in rows:
             shape = " ".join(f"{v:+.3f}" for v in r["shape"])
-            print(f"{r['index']:>2}  {r['name']:34s} {r['f_undamped_Hz']:9.3f} Hz "
-                  f"{r['f_damped_Hz']:7.3f} Hz {r['zeta']:7.4f}   [{shape}]")
+            print(
+                f"{r['index']:>2}  {r['name']:34s} {r['f_undamped_Hz']:9.3f} Hz "
+                f"{r['f_damped_Hz']:7.3f} Hz {r['zeta']:7.4f}   [{shape}]"
+            )
     return 0
 
 
 def cmd_sweep(args) -> int:
     import numpy as np
 
-    from sim.sweep import VARIABLES, sweep
+    from elevib.sim.sweep import VARIABLES, sweep
 
     if args.stop < args.start:
         raise UsageError(f"--to = {args.stop:g} must be >= --from = {args.start:g}")
@@ -242,15 +340,32 @@ def cmd_sweep(args) -> int:
     p = _params(args.params, args.velocity)
     s = _settings(args)
     bar = _Progress(n, enabled=sys.stderr.isatty() and not args.quiet)
-    pts = list(sweep(args.variable, values, excitation=args.excitation,
-                     distribution=args.distribution, amplitude=args.amplitude_mm * 1e-3,
-                     params=p, settings=s, progress=bar.update))
+    pts = list(
+        sweep(
+            args.variable,
+            values,
+            excitation=args.excitation,
+            distribution=args.distribution,
+            amplitude=args.amplitude_mm * 1e-3,
+            params=p,
+            settings=s,
+            progress=bar.update,
+        )
+    )
     bar.close()
     unit = VARIABLES[args.variable].unit
     if args.json:
-        print(json.dumps({"variable": args.variable, "unit": unit, "metric": s.metric,
-                          "points": [{"value": pt.value, "metric_m_s2": pt.metric}
-                                     for pt in pts]}, indent=1))
+        print(
+            json.dumps(
+                {
+                    "variable": args.variable,
+                    "unit": unit,
+                    "metric": s.metric,
+                    "points": [{"value": pt.value, "metric_m_s2": pt.metric} for pt in pts],
+                },
+                indent=1,
+            )
+        )
     else:
         print(f"{args.variable} [{unit}]   {s.metric} peak-to-peak [m/s^2]")
         for pt in pts:
@@ -288,12 +403,18 @@ def _check_writable(path: Path) -> None:
         raise UsageError(f"--out {path}: folder {parent} is not writable")
 
 
-COMMANDS = {"audit": cmd_audit, "simulate": cmd_simulate, "modes": cmd_modes, "sweep": cmd_sweep}
+COMMANDS = {
+    "audit": cmd_audit,
+    "simulate": cmd_simulate,
+    "modes": cmd_modes,
+    "report": cmd_report,
+    "sweep": cmd_sweep,
+}
 
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``elevib`` console script; returns the exit status."""
-    from sim import _alloc
+    from elevib.sim import _alloc
 
     _alloc.tune()
     ap = _parser()
@@ -314,10 +435,14 @@ def main(argv: list[str] | None = None) -> int:
         import time
 
         t0 = time.perf_counter()
-        code = COMMANDS[args.command](args)
+        commands = dict(COMMANDS)
+        for module in _subcommand_modules():
+            commands.update(module.COMMANDS)
+        code = commands[args.command](args)
         if args.verbose:
-            print(f"elevib {args.command}: done in {time.perf_counter() - t0:.3f} s",
-                  file=sys.stderr)
+            print(
+                f"elevib {args.command}: done in {time.perf_counter() - t0:.3f} s", file=sys.stderr
+            )
         return code
     except UsageError as e:
         print(f"elevib {args.command}: error: {e}", file=sys.stderr)

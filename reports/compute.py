@@ -1,6 +1,7 @@
 """Compute the numbers behind each figure and table of the report, one data file per target.
 
-``python -m reports.compute NAME --params FILE --out DIR`` writes ``DIR/data/NAME.json`` (and, for
+``python -m elevib.reports.compute NAME --params FILE --out DIR`` writes
+``DIR/data/NAME.json`` (and, for
 time series, ``DIR/data/NAME_series.csv``).  ``NAME`` is one of :data:`TARGETS`.  Every number
 here is computed from the model; the paper's values are only read (from
 :mod:`derivation.paper`, by :mod:`reports.results`) to be compared against.
@@ -17,13 +18,13 @@ from pathlib import Path
 
 import numpy as np
 
-from reports.io import write_csv, write_json
-from sim import contact as ct
-from sim.excitation import DEFAULT_PERIODS
-from sim.metrics import crossing_by_interpolation
-from sim.params import SPECS, Parameters, load_parameters
-from sim.run import EXCITATIONS, LIMIT, Settings, metric, response
-from sim.sweep import sweep_array
+from elevib.reports.io import write_csv, write_json
+from elevib.sim import contact as ct
+from elevib.sim.excitation import DEFAULT_PERIODS
+from elevib.sim.metrics import crossing_by_interpolation
+from elevib.sim.params import SPECS, Parameters, load_parameters
+from elevib.sim.run import EXCITATIONS, LIMIT, Settings, metric, response
+from elevib.sim.sweep import sweep_array
 
 #: The case of the paper's Secs. 3.2-3.5 (what Figs. 9-14 vary around).
 DISTRIBUTION = "unilateral"
@@ -37,12 +38,13 @@ K2_VALUES = np.round(np.linspace(60.0, 150.0, 181), 10)
 
 def roller_rail(p: Parameters) -> ct.RollerRail:
     """The contact data of ``p`` for :mod:`sim.contact`."""
-    return ct.RollerRail(r0=p.r0, r1=p.r1, thickness=p.delta_r, E1=p.E1, nu1=p.nu1, E2=p.E2,
-                         nu2=p.nu2)
+    return ct.RollerRail(
+        r0=p.r0, r1=p.r1, thickness=p.delta_r, E1=p.E1, nu1=p.nu1, E2=p.E2, nu2=p.nu2
+    )
 
 
 def trend(values: np.ndarray, rtol: float = 1e-3) -> str:
-    """"increasing", "decreasing" or "non-monotonic" (steps smaller than ``rtol`` of the range
+    """ "increasing", "decreasing" or "non-monotonic" (steps smaller than ``rtol`` of the range
     are ignored)."""
     d = np.diff(values)
     tol = rtol * (np.max(values) - np.min(values) + 1e-300)
@@ -64,8 +66,16 @@ def local_extrema(x: np.ndarray, y: np.ndarray) -> dict[str, list[float]]:
 def compute_table1(p: Parameters, s: Settings) -> dict:
     """Keys: ``rows`` [{section, key, value, unit, doc}] in the paper's units; ``m0_kg``."""
     paper_units = p.to_paper_units()
-    rows = [{"section": sp.section, "key": sp.key, "value": paper_units[sp.section][sp.key],
-             "unit": sp.unit, "doc": sp.doc} for sp in SPECS]
+    rows = [
+        {
+            "section": sp.section,
+            "key": sp.key,
+            "value": paper_units[sp.section][sp.key],
+            "unit": sp.unit,
+            "doc": sp.doc,
+        }
+        for sp in SPECS
+    ]
     return {"rows": rows, "m0_kg": p.m0, "L_m": p.L, "t0_s": p.t0}
 
 
@@ -102,8 +112,10 @@ def compute_contact(p: Parameters, s: Settings) -> dict:
 
 def rail_deflections_at(p: Parameters, force: float) -> dict[str, float]:
     """Eq. (15) at a given contact force [N] (used to redo the paper's own 500 N case)."""
-    return {"wx_mm": float(ct.rail_deflection(force, p.delta_l, p.E2, p.Ix)) * 1e3,
-            "wy_mm": float(ct.rail_deflection(force, p.delta_l, p.E2, p.Iy)) * 1e3}
+    return {
+        "wx_mm": float(ct.rail_deflection(force, p.delta_l, p.E2, p.Ix)) * 1e3,
+        "wy_mm": float(ct.rail_deflection(force, p.delta_l, p.E2, p.Iy)) * 1e3,
+    }
 
 
 def compute_fig8(p: Parameters, s: Settings, series: dict) -> dict:
@@ -121,12 +133,18 @@ def compute_fig8(p: Parameters, s: Settings, series: dict) -> dict:
     series.update(ys)
     # Sec. 3.1: both rails' errors may be superposed onto one rail (the other one ideal).
     one_side_2h = response(p, "sinusoidal", "unilateral", 2 * H_REF, s)["a_h"]
-    superposed = float(np.max(np.abs(one_side_2h - ys["parallel"])) /
-                       np.max(np.abs(ys["parallel"])))
-    return {"pp": pp, "ratio_parallel_unilateral": pp["parallel"] / pp["unilateral"],
-            "superposition_error": superposed, "v0": p.v0, "H_mm": H_REF * 1e3,
-            "max_abs_symmetrical": float(np.max(np.abs(ys["symmetrical"]))),
-            "max_abs_unilateral": float(np.max(np.abs(ys["unilateral"])))}
+    superposed = float(
+        np.max(np.abs(one_side_2h - ys["parallel"])) / np.max(np.abs(ys["parallel"]))
+    )
+    return {
+        "pp": pp,
+        "ratio_parallel_unilateral": pp["parallel"] / pp["unilateral"],
+        "superposition_error": superposed,
+        "v0": p.v0,
+        "H_mm": H_REF * 1e3,
+        "max_abs_symmetrical": float(np.max(np.abs(ys["symmetrical"]))),
+        "max_abs_unilateral": float(np.max(np.abs(ys["unilateral"]))),
+    }
 
 
 def compute_fig9(p: Parameters, s: Settings, series: dict) -> dict:
@@ -164,8 +182,14 @@ def compute_fig10(p: Parameters, s: Settings) -> dict:
     """
     pp, cross, lin, per_mm, dev = {}, {}, {}, {}, 0.0
     for ex in EXCITATIONS:
-        v = sweep_array("amplitude", AMPLITUDES_MM, excitation=ex, distribution=DISTRIBUTION,
-                        params=p, settings=s)
+        v = sweep_array(
+            "amplitude",
+            AMPLITUDES_MM,
+            excitation=ex,
+            distribution=DISTRIBUTION,
+            params=p,
+            settings=s,
+        )
         pp[ex] = v
         slope = v[0] / AMPLITUDES_MM[0]
         per_mm[ex] = slope
@@ -173,9 +197,18 @@ def compute_fig10(p: Parameters, s: Settings) -> dict:
         cross[ex] = _crossing(v, AMPLITUDES_MM)
         lin[ex] = LIMIT / slope
     worst = min(lin, key=lin.get)
-    return {"amplitudes_mm": AMPLITUDES_MM, "pp": pp, "crossing_mm": cross,
-            "crossing_linear_mm": lin, "per_mm": per_mm, "max_deviation_from_linear": dev,
-            "worst": worst, "distribution": DISTRIBUTION, "limit": LIMIT, "v0": p.v0}
+    return {
+        "amplitudes_mm": AMPLITUDES_MM,
+        "pp": pp,
+        "crossing_mm": cross,
+        "crossing_linear_mm": lin,
+        "per_mm": per_mm,
+        "max_deviation_from_linear": dev,
+        "worst": worst,
+        "distribution": DISTRIBUTION,
+        "limit": LIMIT,
+        "v0": p.v0,
+    }
 
 
 def compute_fig11(p: Parameters, s: Settings) -> dict:
@@ -186,24 +219,51 @@ def compute_fig11(p: Parameters, s: Settings) -> dict:
     ``trend``, ``crossing_velocity`` (first upward crossing of the limit, null if none; equal to
     the first velocity if already above), ``above_at_start``.
     """
-    v = sweep_array("velocity", VELOCITIES, excitation="stepped", distribution=DISTRIBUTION,
-                    amplitude=H_REF, params=p, settings=s)
+    v = sweep_array(
+        "velocity",
+        VELOCITIES,
+        excitation="stepped",
+        distribution=DISTRIBUTION,
+        amplitude=H_REF,
+        params=p,
+        settings=s,
+    )
     period = s.period or DEFAULT_PERIODS["stepped"] * p.delta_l
-    return {"velocity": VELOCITIES, "pp": v, "frequency_hz": VELOCITIES / period,
-            "frequency_text_hz": VELOCITIES / p.delta_l, "period_m": period,
-            "trend": trend(v), "crossing_velocity": _crossing(v, VELOCITIES),
-            "above_at_start": bool(v[0] >= LIMIT), "extrema": local_extrema(VELOCITIES, v)}
+    return {
+        "velocity": VELOCITIES,
+        "pp": v,
+        "frequency_hz": VELOCITIES / period,
+        "frequency_text_hz": VELOCITIES / p.delta_l,
+        "period_m": period,
+        "trend": trend(v),
+        "crossing_velocity": _crossing(v, VELOCITIES),
+        "above_at_start": bool(v[0] >= LIMIT),
+        "extrema": local_extrema(VELOCITIES, v),
+    }
 
 
 def compute_fig12(p: Parameters, s: Settings) -> dict:
     """Stepped rail, H = 1 mm, load 0-2000 kg. Keys: ``load_kg``, ``m0_kg``, ``pp``, ``trend``,
     ``argmax_load``, ``extrema``."""
     loads = LOADS[LOADS <= p.rated_load]
-    v = sweep_array("load", loads, excitation="stepped", distribution=DISTRIBUTION,
-                    amplitude=H_REF, params=p, settings=s)
+    v = sweep_array(
+        "load",
+        loads,
+        excitation="stepped",
+        distribution=DISTRIBUTION,
+        amplitude=H_REF,
+        params=p,
+        settings=s,
+    )
     m0 = np.array([p.with_load(x).m0 for x in loads])
-    return {"load_kg": loads, "m0_kg": m0, "pp": v, "trend": trend(v),
-            "argmax_load": float(loads[np.argmax(v)]), "extrema": local_extrema(loads, v)}
+    return {
+        "load_kg": loads,
+        "m0_kg": m0,
+        "pp": v,
+        "trend": trend(v),
+        "argmax_load": float(loads[np.argmax(v)]),
+        "extrema": local_extrema(loads, v),
+    }
 
 
 def compute_fig13(p: Parameters, s: Settings) -> dict:
@@ -212,13 +272,26 @@ def compute_fig13(p: Parameters, s: Settings) -> dict:
     Keys: ``spacing_m``, ``pp``, ``phase_pi`` (2 L / period, the top-bottom phase difference in
     units of pi for the stepped period used), ``argmax_m``, ``argmin_m``, ``extrema``, ``trend``.
     """
-    v = sweep_array("spacing", SPACINGS, excitation="stepped", distribution=DISTRIBUTION,
-                    amplitude=H_REF, params=p, settings=s)
+    v = sweep_array(
+        "spacing",
+        SPACINGS,
+        excitation="stepped",
+        distribution=DISTRIBUTION,
+        amplitude=H_REF,
+        params=p,
+        settings=s,
+    )
     period = s.period or DEFAULT_PERIODS["stepped"] * p.delta_l
-    return {"spacing_m": SPACINGS, "pp": v, "phase_pi": 2 * SPACINGS / period,
-            "period_m": period, "argmax_m": float(SPACINGS[np.argmax(v)]),
-            "argmin_m": float(SPACINGS[np.argmin(v)]), "extrema": local_extrema(SPACINGS, v),
-            "trend": trend(v)}
+    return {
+        "spacing_m": SPACINGS,
+        "pp": v,
+        "phase_pi": 2 * SPACINGS / period,
+        "period_m": period,
+        "argmax_m": float(SPACINGS[np.argmax(v)]),
+        "argmin_m": float(SPACINGS[np.argmin(v)]),
+        "extrema": local_extrema(SPACINGS, v),
+        "trend": trend(v),
+    }
 
 
 def compute_fig14(p: Parameters, s: Settings) -> dict:
@@ -228,25 +301,52 @@ def compute_fig14(p: Parameters, s: Settings) -> dict:
     """
     pp, tr, ex_ = {}, {}, {}
     for ex in EXCITATIONS:
-        v = sweep_array("k2", K2_VALUES, excitation=ex, distribution=DISTRIBUTION,
-                        amplitude=H_REF, params=p, settings=s)
+        v = sweep_array(
+            "k2",
+            K2_VALUES,
+            excitation=ex,
+            distribution=DISTRIBUTION,
+            amplitude=H_REF,
+            params=p,
+            settings=s,
+        )
         pp[ex], tr[ex], ex_[ex] = v, trend(v), local_extrema(K2_VALUES, v)
-    return {"k2_N_per_mm": K2_VALUES, "pp": pp, "trend": tr, "extrema": ex_,
-            "distribution": DISTRIBUTION, "H_mm": H_REF * 1e3, "v0": p.v0}
+    return {
+        "k2_N_per_mm": K2_VALUES,
+        "pp": pp,
+        "trend": tr,
+        "extrema": ex_,
+        "distribution": DISTRIBUTION,
+        "H_mm": H_REF * 1e3,
+        "v0": p.v0,
+    }
 
 
 def compute_modes(p: Parameters, s: Settings) -> dict:
     """Keys: ``modes`` [{index, name, f_undamped, f_damped, zeta, shape (x, theta, x1..x4),
     node_height}], ``coordinates``, ``l1``, ``l2``."""
-    from sim.modal import modes
+    from elevib.sim.modal import modes
 
     rows = []
     for m in modes(p):
-        rows.append({"index": m.index, "name": m.name, "f_undamped": m.f_undamped,
-                     "f_damped": m.f_damped, "f_natural": m.f_natural, "zeta": m.zeta,
-                     "shape": np.real(m.shape), "node_height": m.node_height})
-    return {"modes": rows, "coordinates": ["x", "theta", "x1", "x2", "x3", "x4"],
-            "l1": p.l1, "l2": p.l2}
+        rows.append(
+            {
+                "index": m.index,
+                "name": m.name,
+                "f_undamped": m.f_undamped,
+                "f_damped": m.f_damped,
+                "f_natural": m.f_natural,
+                "zeta": m.zeta,
+                "shape": np.real(m.shape),
+                "node_height": m.node_height,
+            }
+        )
+    return {
+        "modes": rows,
+        "coordinates": ["x", "theta", "x1", "x2", "x3", "x4"],
+        "l1": p.l1,
+        "l2": p.l2,
+    }
 
 
 def compute_frf(p: Parameters, s: Settings) -> dict:
@@ -255,7 +355,7 @@ def compute_frf(p: Parameters, s: Settings) -> dict:
     Keys: ``frequency_hz``, per distribution ``magnitude`` [(m/s^2)/m] and ``phase_deg``,
     ``excitation_hz`` {model: v0 / printed period}.
     """
-    from sim.modal import frequency_response
+    from elevib.sim.modal import frequency_response
 
     # Dense enough for the notches of the shoe delay (every v0 / L = 0.71 Hz at Table 1).
     f = np.round(np.geomspace(0.05, 200.0, 3000), 10)
@@ -269,32 +369,58 @@ def compute_frf(p: Parameters, s: Settings) -> dict:
 
 #: Each hypothesis: an id, a label, and what it changes (settings, parameters or distribution).
 HYPOTHESES: tuple[dict, ...] = (
-    {"id": "baseline", "label": "our defaults (rest, centroid, literal max-min, 20 s)",
-     "settings": {}},
-    {"id": "parallel", "label": "parallel instead of unilateral distribution", "settings": {},
-     "distribution": "parallel"},
-    {"id": "floor", "label": "acceleration on the floor (h = -l2, bottom-shoe level)",
-     "settings": {"height": "-l2"}},
-    {"id": "roof", "label": "acceleration at the top-shoe level (h = +l1)",
-     "settings": {"height": "+l1"}},
-    {"id": "iso_max", "label": "ISO 18738-1 max peak-to-peak of adjacent peaks",
-     "settings": {"metric": "iso_max"}},
+    {
+        "id": "baseline",
+        "label": "our defaults (rest, centroid, literal max-min, 20 s)",
+        "settings": {},
+    },
+    {
+        "id": "parallel",
+        "label": "parallel instead of unilateral distribution",
+        "settings": {},
+        "distribution": "parallel",
+    },
+    {
+        "id": "floor",
+        "label": "acceleration on the floor (h = -l2, bottom-shoe level)",
+        "settings": {"height": "-l2"},
+    },
+    {
+        "id": "roof",
+        "label": "acceleration at the top-shoe level (h = +l1)",
+        "settings": {"height": "+l1"},
+    },
+    {
+        "id": "iso_max",
+        "label": "ISO 18738-1 max peak-to-peak of adjacent peaks",
+        "settings": {"metric": "iso_max"},
+    },
     {"id": "a95", "label": "ISO 18738-1 A95", "settings": {"metric": "a95"}},
-    {"id": "wd", "label": "ISO 2631-1 Wd weighting, then max-min",
-     "settings": {"weighting": "wd"}},
-    {"id": "periodic", "label": "periodic steady state (no start-up transient)",
-     "settings": {"initial_state": "periodic"}},
-    {"id": "static", "label": "static equilibrium at t = 0", "settings": {"initial_state":
-                                                                          "static"}},
+    {"id": "wd", "label": "ISO 2631-1 Wd weighting, then max-min", "settings": {"weighting": "wd"}},
+    {
+        "id": "periodic",
+        "label": "periodic steady state (no start-up transient)",
+        "settings": {"initial_state": "periodic"},
+    },
+    {
+        "id": "static",
+        "label": "static equilibrium at t = 0",
+        "settings": {"initial_state": "static"},
+    },
     {"id": "skip_transient", "label": "first 10 s discarded", "settings": {"skip": 10.0}},
     {"id": "short_record", "label": "10 s record", "settings": {"duration": 10.0}},
     {"id": "long_record", "label": "40 s record", "settings": {"duration": 40.0}},
-    {"id": "bottom_leads", "label": "bottom shoes lead (top lags)", "settings": {"lead":
-                                                                                 "bottom"}},
-    {"id": "period_dl", "label": "every rail period = delta_l (Sec. 3.3's f = v0/delta_l)",
-     "settings": {"period": "1*dl"}},
-    {"id": "period_2dl", "label": "every rail period = 2 delta_l (Sec. 3.4's phase)",
-     "settings": {"period": "2*dl"}},
+    {"id": "bottom_leads", "label": "bottom shoes lead (top lags)", "settings": {"lead": "bottom"}},
+    {
+        "id": "period_dl",
+        "label": "every rail period = delta_l (Sec. 3.3's f = v0/delta_l)",
+        "settings": {"period": "1*dl"},
+    },
+    {
+        "id": "period_2dl",
+        "label": "every rail period = 2 delta_l (Sec. 3.4's phase)",
+        "settings": {"period": "2*dl"},
+    },
 )
 
 
@@ -317,6 +443,7 @@ def compute_hypotheses(p: Parameters, s: Settings) -> dict:
     out ``no_op``: readings that change nothing), ``models``.  (The response is linear in H,
     so the limit amplitude is LIMIT over the metric at 1 mm; tested in tests/test_solver.py.)
     """
+
     def limits(changes: dict, dist: str) -> dict[str, float]:
         sh = _resolve_settings(changes, p, s)
         th = {}
@@ -328,19 +455,29 @@ def compute_hypotheses(p: Parameters, s: Settings) -> dict:
     rows = []
     for hyp in HYPOTHESES:
         dist = hyp.get("distribution", DISTRIBUTION)
-        rows.append({"id": hyp["id"], "label": hyp["label"], "changes": hyp["settings"]
-                     | ({"distribution": dist} if "distribution" in hyp else {}),
-                     "thresholds_mm": limits(hyp["settings"], dist)})
+        rows.append(
+            {
+                "id": hyp["id"],
+                "label": hyp["label"],
+                "changes": hyp["settings"]
+                | ({"distribution": dist} if "distribution" in hyp else {}),
+                "thresholds_mm": limits(hyp["settings"], dist),
+            }
+        )
     # Every pair of two readings that change different settings, so that no combination of two
     # is left untried (all are reported; none is picked by hand).
     pairs = []
     base = rows[0]["thresholds_mm"]
-    no_op = {r["id"] for r in rows[1:] if all(
-        abs(r["thresholds_mm"][m] / base[m] - 1) < 1e-9 for m in EXCITATIONS)}
-    single = [h for h in HYPOTHESES if h["settings"] and "distribution" not in h
-              and h["id"] not in no_op]
+    no_op = {
+        r["id"]
+        for r in rows[1:]
+        if all(abs(r["thresholds_mm"][m] / base[m] - 1) < 1e-9 for m in EXCITATIONS)
+    }
+    single = [
+        h for h in HYPOTHESES if h["settings"] and "distribution" not in h and h["id"] not in no_op
+    ]
     for i, a in enumerate(single):
-        for b in single[i + 1:]:
+        for b in single[i + 1 :]:
             if set(a["settings"]) & set(b["settings"]):
                 continue
             changes = a["settings"] | b["settings"]
@@ -348,15 +485,20 @@ def compute_hypotheses(p: Parameters, s: Settings) -> dict:
                 th = limits(changes, DISTRIBUTION)
             except ValueError:  # e.g. discarding 10 s of a 10 s record
                 continue
-            pairs.append({"id": f"{a['id']}+{b['id']}", "label": f"{a['label']}; {b['label']}",
-                          "changes": changes, "thresholds_mm": th})
-    return {"hypotheses": rows, "pairs": pairs, "no_op": sorted(no_op),
-            "models": list(EXCITATIONS)}
+            pairs.append(
+                {
+                    "id": f"{a['id']}+{b['id']}",
+                    "label": f"{a['label']}; {b['label']}",
+                    "changes": changes,
+                    "thresholds_mm": th,
+                }
+            )
+    return {"hypotheses": rows, "pairs": pairs, "no_op": sorted(no_op), "models": list(EXCITATIONS)}
 
 
 def compute_printed(p: Parameters, s: Settings) -> dict:
     """The printed-equation variants (:mod:`reports.printed_model`; imports SymPy)."""
-    from reports.printed_model import compute_printed as run
+    from elevib.reports.printed_model import compute_printed as run
 
     return run(p, s)
 
@@ -396,11 +538,11 @@ def run_target(name: str, params: Parameters, settings: Settings, out_dir: Path)
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Command-line entry: ``python -m reports.compute NAME [NAME ...] --params F --out DIR``."""
-    from sim import _alloc
+    """Command line: ``python -m elevib.reports.compute NAME [NAME ...] --params F --out DIR``."""
+    from elevib.sim import _alloc
 
     _alloc.tune()
-    ap = argparse.ArgumentParser(prog="python -m reports.compute", description=__doc__)
+    ap = argparse.ArgumentParser(prog="python -m elevib.reports.compute", description=__doc__)
     ap.add_argument("names", nargs="+", choices=sorted(TARGETS), metavar="NAME")
     ap.add_argument("--params", default=None, help="parameter file (default: Table 1)")
     ap.add_argument("--out", default="build/report", help="output folder")

@@ -1,6 +1,6 @@
 """The derivation as documents: LaTeX and MathML of every step, computed live from the model.
 
-``python -m reports.derivation_doc --out DIR`` writes ``DIR/data/derivation.json``, which
+``python -m elevib.reports.derivation_doc --out DIR`` writes ``DIR/data/derivation.json``, which
 :mod:`reports.results` merges into ``results.json`` under ``derivation``.  Nothing here is typed
 by hand except the generic textbook formulas of ``formulas`` (Lagrange's equation, the state-space
 change of variable, ...); every model-specific expression is printed from the sympy objects of
@@ -78,8 +78,8 @@ import sympy as sp
 from sympy.physics.vector.printing import vlatex
 from sympy.printing.mathml import MathMLPresentationPrinter
 
-from reports.io import write_json
-from reports.unicode_math import bold_letters
+from elevib.reports.io import write_json
+from elevib.reports.unicode_math import bold_letters
 
 MATHML_NS = "http://www.w3.org/1998/Math/MathML"
 
@@ -165,7 +165,7 @@ def wrap(fragment: str, block: bool = True) -> str:
 @cache
 def _back_map() -> dict:
     """Plain symbols -> time functions and their derivatives (for dot notation in LaTeX)."""
-    from derivation.model import COORDINATES, INPUTS, q, qd, qdd, t, u, ud
+    from elevib.derivation.model import COORDINATES, INPUTS, q, qd, qdd, t, u, ud
 
     back: dict = {}
     for k, f in enumerate(COORDINATES):
@@ -193,7 +193,7 @@ def plain(expr: sp.Basic) -> sp.Basic:
 @cache
 def _z_names() -> dict:
     """LaTeX names of the state variables ``z_x, z_theta, ...`` (``z_{x_{1}}``)."""
-    from derivation.model import COORDINATE_NAMES
+    from elevib.derivation.model import COORDINATE_NAMES
 
     return {
         sp.Symbol(f"z_{n}", real=True): f"z_{{{vlatex(sp.Symbol(n))}}}" for n in COORDINATE_NAMES
@@ -367,8 +367,8 @@ def _partial(top: str, q_tex: str, q_mml: str, rate: bool) -> tuple[str, str]:
 def _equation_rows() -> tuple[list[dict], dict[str, str]]:
     """Each linear equation as ``inertia + damping + stiffness = rail terms``, and all six
     in one aligned display."""
-    from derivation.equations import linear_equations, linear_matrices
-    from derivation.model import COORDINATE_NAMES, q, qd, qdd, u, ud
+    from elevib.derivation.equations import linear_equations, linear_matrices
+    from elevib.derivation.model import COORDINATE_NAMES, q, qd, qdd, u, ud
 
     lm = linear_matrices()
     rows = []
@@ -406,8 +406,8 @@ def _equation_rows() -> tuple[list[dict], dict[str, str]]:
 
 def _lagrange_steps() -> list[dict]:
     """The pieces of Lagrange's equation with dissipation for each coordinate (exact)."""
-    from derivation.equations import energies, lagrange_equations
-    from derivation.model import COORDINATE_NAMES, COORDINATES, q, qd, t
+    from elevib.derivation.equations import energies, lagrange_equations
+    from elevib.derivation.model import COORDINATE_NAMES, COORDINATES, q, qd, t
 
     en = energies()
     steps = []
@@ -457,7 +457,15 @@ def _lagrange_steps() -> list[dict]:
 
 def _elements() -> tuple[list[dict], list[dict]]:
     """Springs, dampers and the shoe attachment points."""
-    from derivation.model import COORDINATES, SHOES, build_model, elongation, equilibrium, q, t
+    from elevib.derivation.model import (
+        COORDINATES,
+        SHOES,
+        build_model,
+        elongation,
+        equilibrium,
+        q,
+        t,
+    )
 
     model = build_model()
     N = model.frame
@@ -501,7 +509,7 @@ def _elements() -> tuple[list[dict], list[dict]]:
 
 
 def _symbols() -> dict[str, list[dict]]:
-    from derivation.model import COORDINATE_NAMES, INPUT_NAMES, PARAMETERS, q, u
+    from elevib.derivation.model import COORDINATE_NAMES, INPUT_NAMES, PARAMETERS, q, u
 
     def rows(symbols, names, labels):
         return [
@@ -838,14 +846,14 @@ def _mtext(s: str) -> str:
 
 def build() -> dict:
     """Assemble the derivation document (a dict ready for :func:`reports.io.write_json`)."""
-    from derivation.equations import (
+    from elevib.derivation.equations import (
         dalembert_equations,
         energies,
         lagrange_equations,
         linear_matrices,
     )
-    from derivation.model import c1, q, u
-    from derivation.state_space import STATE_NAMES, state_space
+    from elevib.derivation.model import c1, q, u
+    from elevib.derivation.state_space import STATE_NAMES, state_space
 
     en = energies()
     elements, attachments = _elements()
@@ -920,9 +928,9 @@ def write(out_dir: str | Path) -> Path:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m reports.derivation_doc --out DIR``."""
+    """``python -m elevib.reports.derivation_doc --out DIR``."""
     ap = argparse.ArgumentParser(
-        prog="python -m reports.derivation_doc",
+        prog="python -m elevib.reports.derivation_doc",
         description="Write DIR/data/derivation.json (LaTeX + MathML).",
     )
     ap.add_argument("--out", default="build/report")

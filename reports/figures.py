@@ -1,7 +1,8 @@
 """The report's figures, one small function per figure, drawn from the data files of
 :mod:`reports.compute`.
 
-``python -m reports.figures NAME [NAME ...] --data DIR --out DIR`` reads ``DIR/<file>.json`` (and
+``python -m elevib.reports.figures NAME [NAME ...] --data DIR --out DIR`` reads
+``DIR/<file>.json`` (and
 ``<file>_series.csv``) and writes ``OUT/figures/NAME.png`` and ``OUT/figures/NAME.svg``.  ``NAME``
 is one of :data:`FIGURES`.
 
@@ -29,8 +30,8 @@ import matplotlib
 import numpy as np
 from matplotlib.figure import Figure
 
-from reports.io import read_csv, read_json, write_bytes
-from sim.run import EXCITATIONS, LIMIT
+from elevib.reports.io import read_csv, read_json, write_bytes
+from elevib.sim.run import EXCITATIONS, LIMIT
 
 matplotlib.use("Agg")
 
@@ -134,8 +135,9 @@ def _linear_map(x: np.ndarray, y: np.ndarray) -> tuple[Callable, Callable]:
     return (lambda v: a * np.asarray(v) + b), (lambda w: (np.asarray(w) - b) / a)
 
 
-def envelope(t: np.ndarray, y: np.ndarray, bins: int = ENVELOPE_BINS) -> tuple[np.ndarray,
-                                                                              np.ndarray]:
+def envelope(
+    t: np.ndarray, y: np.ndarray, bins: int = ENVELOPE_BINS
+) -> tuple[np.ndarray, np.ndarray]:
     """Min/max envelope of a long series: per bin, the samples holding its minimum and maximum.
 
     Every local extreme that is a bin's extreme is kept exactly, so the global peaks (and the
@@ -162,10 +164,13 @@ def envelope(t: np.ndarray, y: np.ndarray, bins: int = ENVELOPE_BINS) -> tuple[n
     m = n // k
     blocks = y[: m * k].reshape(m, k)
     start = np.arange(m) * k
-    keep = [np.array([0, n - 1]), start + np.argmin(blocks, axis=1),
-            start + np.argmax(blocks, axis=1)]
+    keep = [
+        np.array([0, n - 1]),
+        start + np.argmin(blocks, axis=1),
+        start + np.argmax(blocks, axis=1),
+    ]
     if m * k < n:
-        rest = y[m * k:]
+        rest = y[m * k :]
         keep.append(m * k + np.array([np.argmin(rest), np.argmax(rest)]))
     idx = np.unique(np.concatenate(keep))
     return t[idx], y[idx]
@@ -178,13 +183,24 @@ def _models(pp: dict) -> list[str]:
 
 def _note(ax, text: str, loc: str = "lower right", **kw) -> None:
     """A small boxed note inside the axes."""
-    pos = {"lower right": (0.98, 0.03, "right", "bottom"),
-           "upper left": (0.02, 0.97, "left", "top"),
-           "upper right": (0.98, 0.97, "right", "top"),
-           "lower left": (0.02, 0.03, "left", "bottom")}[loc]
+    pos = {
+        "lower right": (0.98, 0.03, "right", "bottom"),
+        "upper left": (0.02, 0.97, "left", "top"),
+        "upper right": (0.98, 0.97, "right", "top"),
+        "lower left": (0.02, 0.03, "left", "bottom"),
+    }[loc]
     x, y, ha, va = pos
-    ax.text(x, y, text, transform=ax.transAxes, ha=ha, va=va, fontsize=kw.pop("fontsize", 9),
-            bbox={"boxstyle": "round,pad=0.3", "fc": "white", "ec": "0.7", "alpha": 0.95}, **kw)
+    ax.text(
+        x,
+        y,
+        text,
+        transform=ax.transAxes,
+        ha=ha,
+        va=va,
+        fontsize=kw.pop("fontsize", 9),
+        bbox={"boxstyle": "round,pad=0.3", "fc": "white", "ec": "0.7", "alpha": 0.95},
+        **kw,
+    )
 
 
 # --- Fig. 6 -------------------------------------------------------------------------------
@@ -204,20 +220,33 @@ def plot_fig6(data_dir: Path) -> Figure:
     ax = fig.add_subplot()
     ax.plot(dx, force, color="#0072B2", lw=2, label="theory, Eqs. (12)-(14)")
     k1 = d["k1_N_per_mm"]
-    ax.plot([0, dx[-1]], [0, k1 * dx[-1]], color="0.45", ls=":", lw=1.3,
-            label=f"linear $k_1$ = {k1:.0f} N/mm (Table 1)")
-    ax.plot([0, x_lim], [0, f_lim], color="#D55E00", ls="--", lw=1.1,
-            label=f"secant to the limit point: {d['secant_N_per_mm']:.0f} N/mm")
+    ax.plot(
+        [0, dx[-1]],
+        [0, k1 * dx[-1]],
+        color="0.45",
+        ls=":",
+        lw=1.3,
+        label=f"linear $k_1$ = {k1:.0f} N/mm (Table 1)",
+    )
+    ax.plot(
+        [0, x_lim],
+        [0, f_lim],
+        color="#D55E00",
+        ls="--",
+        lw=1.1,
+        label=f"secant to the limit point: {d['secant_N_per_mm']:.0f} N/mm",
+    )
     ax.axvline(x_lim, color="0.6", lw=0.8, zorder=1)
     ax.axhline(f_lim, color="0.6", lw=0.8, zorder=1)
     ax.plot([x_lim], [f_lim], "o", color="#D55E00", ms=7, zorder=5)
-    ax.annotate(f"strain limit ε = {d['strain_limit']:g}\n"
-                f"Δx = {x_lim:.2f} mm, preload F = {f_lim:.0f} N",
-                xy=(x_lim, f_lim), xytext=(0.1 * dx[-1], 0.56 * force[-1]),
-                arrowprops={"arrowstyle": "->", "color": "0.2", "lw": 1},
-                bbox={"boxstyle": "round,pad=0.3", "fc": "white", "ec": "0.7"})
-    _note(ax, "the paper's FEM (Abaqus) curve\nis not available: theory only",
-          loc="lower right")
+    ax.annotate(
+        f"strain limit ε = {d['strain_limit']:g}\nΔx = {x_lim:.2f} mm, preload F = {f_lim:.0f} N",
+        xy=(x_lim, f_lim),
+        xytext=(0.1 * dx[-1], 0.56 * force[-1]),
+        arrowprops={"arrowstyle": "->", "color": "0.2", "lw": 1},
+        bbox={"boxstyle": "round,pad=0.3", "fc": "white", "ec": "0.7"},
+    )
+    _note(ax, "the paper's FEM (Abaqus) curve\nis not available: theory only", loc="lower right")
     ax.set_xlim(0, dx[-1])
     ax.set_ylim(0, HEADROOM * force[-1])
     ax.set_xlabel("radial deformation Δx of the roller [mm]")
@@ -242,8 +271,11 @@ def plot_fig8(data_dir: Path) -> Figure:
     s = read_csv(data_dir / "fig8_series.csv")
     fig = _figure((6.5, 5.0))
     ax, zoom = fig.subplots(2, 1, height_ratios=[1.5, 1])
-    styles = {"parallel": {"lw": 1.2}, "unilateral": {"lw": 1.2},
-              "symmetrical": {"lw": 1.6, "ls": (0, (5, 2))}}
+    styles = {
+        "parallel": {"lw": 1.2},
+        "unilateral": {"lw": 1.2},
+        "symmetrical": {"lw": 1.6, "ls": (0, (5, 2))},
+    }
     t_all = s["t"]
     t_half = t_all[0] + 0.5 * (t_all[-1] - t_all[0])
     late = t_all >= t_half
@@ -261,13 +293,15 @@ def plot_fig8(data_dir: Path) -> Figure:
     lo, hi = ax.get_ylim()
     ax.set_ylim(lo, hi + 0.45 * (hi - lo))
     ax.legend(loc="upper right")
-    _note(ax, f"parallel / unilateral = {d['ratio_parallel_unilateral']:.3f}",
-          loc="lower right")
+    _note(ax, f"parallel / unilateral = {d['ratio_parallel_unilateral']:.3f}", loc="lower right")
     zoom.set_xlim(t_half, t_all[-1])
     zoom.set_xlabel("time t [s]")
     zoom.set_ylabel("acceleration [m/s²]")
-    _note(zoom, "second half of the record, enlarged (start-up transient has decayed)",
-          loc="lower left")
+    _note(
+        zoom,
+        "second half of the record, enlarged (start-up transient has decayed)",
+        loc="lower left",
+    )
     lo, hi = zoom.get_ylim()
     zoom.set_ylim(lo - 0.35 * (hi - lo), hi)
     return fig
@@ -300,9 +334,16 @@ def plot_fig9(data_dir: Path) -> Figure:
     for ax in axes[:, 0]:
         ax.set_ylabel("acceleration [m/s²]")
     handles, labels = axes.flat[0].get_legend_handles_labels()
-    leg = fig.legend(handles[::-1], labels[::-1], loc="outside lower center", ncols=len(amps),
-                     handlelength=1.8, columnspacing=1.4, title="excitation amplitude H [mm]",
-                     title_fontsize=9)
+    leg = fig.legend(
+        handles[::-1],
+        labels[::-1],
+        loc="outside lower center",
+        ncols=len(amps),
+        handlelength=1.8,
+        columnspacing=1.4,
+        title="excitation amplitude H [mm]",
+        title_fontsize=9,
+    )
     for line in leg.get_lines():
         line.set_linewidth(2.0)
     fig.get_layout_engine().set(wspace=0.06)
@@ -327,13 +368,27 @@ def plot_fig10(data_dir: Path) -> Figure:
     fig = _figure()
     ax = fig.add_subplot()
     ax.axvspan(0, h[0], color="0.93", zorder=0)
-    ax.text(h[0] / 2, LIMIT * 1.12, "extrapolated\n(linear in H)", ha="center", va="bottom",
-            fontsize=9, color="0.35")
+    ax.text(
+        h[0] / 2,
+        LIMIT * 1.12,
+        "extrapolated\n(linear in H)",
+        ha="center",
+        va="bottom",
+        fontsize=9,
+        color="0.35",
+    )
     cross = {ex: d["crossing_linear_mm"][ex] for ex in models}
     for ex in models:
         c, pp = MODEL_COLORS[ex], np.asarray(d["pp"][ex])
-        ax.plot(h, pp, "o-", color=c, ms=3, lw=1.5,
-                label=f"{ex}: {d['per_mm'][ex]:.3f} m/s² per mm, limit at {cross[ex]:.2f} mm")
+        ax.plot(
+            h,
+            pp,
+            "o-",
+            color=c,
+            ms=3,
+            lw=1.5,
+            label=f"{ex}: {d['per_mm'][ex]:.3f} m/s² per mm, limit at {cross[ex]:.2f} mm",
+        )
         ax.plot([0, h[0]], [0, d["per_mm"][ex] * h[0]], color=c, ls=":", lw=1.5)
     _limit_line(ax)
     ymax = max(float(np.max(d["pp"][ex])) for ex in models)
@@ -345,9 +400,17 @@ def plot_fig10(data_dir: Path) -> Figure:
         ax.plot([x, x], [0, LIMIT], color=c, ls=(0, (2, 2)), lw=1.0, zorder=1.6)
         ax.plot([x], [LIMIT], "D", color=c, ms=6, mec="k", mew=0.6, zorder=5)
         left = i + 1 < len(order) and cross[order[i + 1]] - x < 0.25
-        ax.annotate(f"{x:.2f}", xy=(x, 0), xytext=(-3 if left else 3, 3),
-                    textcoords="offset points", ha="right" if left else "left", va="bottom",
-                    color=c, fontsize=9, fontweight="bold")
+        ax.annotate(
+            f"{x:.2f}",
+            xy=(x, 0),
+            xytext=(-3 if left else 3, 3),
+            textcoords="offset points",
+            ha="right" if left else "left",
+            va="bottom",
+            color=c,
+            fontsize=9,
+            fontweight="bold",
+        )
     ax.set_xlim(0, 1.02 * h[-1])
     ax.set_ylim(0, HEADROOM * ymax)
     ax.set_xlabel("excitation amplitude H [mm]")
@@ -369,21 +432,17 @@ def plot_fig11(data_dir: Path) -> Figure:
     v, pp = np.asarray(d["velocity"]), np.asarray(d["pp"])
     fig = _figure((6.5, 4.4))
     ax = fig.add_subplot()
-    ax.plot(v, pp, "o-", color=MODEL_COLORS["stepped"], ms=2.5, lw=1.5,
-            label="stepped, H = 1 mm")
+    ax.plot(v, pp, "o-", color=MODEL_COLORS["stepped"], ms=2.5, lw=1.5, label="stepped, H = 1 mm")
     _limit_line(ax)
     ax.set_xlim(v[0], v[-1])
     ax.set_ylim(0, 1.1 * max(float(pp.max()), LIMIT))
     ax.set_xlabel("running velocity $v_0$ [m/s]")
     ax.set_ylabel(PP_LABEL)
     top = ax.secondary_xaxis("top", functions=_linear_map(v, d["frequency_hz"]))
-    top.set_xlabel(f"f = $v_0$ / {d['period_m']:g} m [Hz]  (stepped period simulated)",
-                   fontsize=9)
+    top.set_xlabel(f"f = $v_0$ / {d['period_m']:g} m [Hz]  (stepped period simulated)", fontsize=9)
     top2 = ax.secondary_xaxis(1.22, functions=_linear_map(v, d["frequency_text_hz"]))
-    top2.set_xlabel("f = $v_0$ / Δl [Hz]  (paper's Sec. 3.3 mapping, 1.3-2.0 Hz)",
-                    fontsize=9)
-    fig.suptitle("Fig. 11: stepped rail (H = 1 mm) at running velocities 3.25-5 m/s",
-                 fontsize=10)
+    top2.set_xlabel("f = $v_0$ / Δl [Hz]  (paper's Sec. 3.3 mapping, 1.3-2.0 Hz)", fontsize=9)
+    fig.suptitle("Fig. 11: stepped rail (H = 1 mm) at running velocities 3.25-5 m/s", fontsize=10)
     ax.legend(loc="lower right")
     return fig
 
@@ -402,8 +461,13 @@ def plot_fig12(data_dir: Path) -> Figure:
     _limit_line(ax)
     i = int(np.argmax(pp))
     ax.plot([load[i]], [pp[i]], "v", color="k", ms=7, zorder=5)
-    ax.annotate(f"max {pp[i]:.3f} m/s² at {load[i]:.0f} kg", xy=(load[i], pp[i]),
-                xytext=(8, 6), textcoords="offset points", fontsize=9)
+    ax.annotate(
+        f"max {pp[i]:.3f} m/s² at {load[i]:.0f} kg",
+        xy=(load[i], pp[i]),
+        xytext=(8, 6),
+        textcoords="offset points",
+        fontsize=9,
+    )
     ax.set_xlim(load[0], load[-1])
     ax.set_ylim(0, 1.12 * max(float(pp.max()), LIMIT))
     ax.set_xlabel("actual load [kg]")
@@ -436,12 +500,21 @@ def plot_fig13(data_dir: Path) -> Figure:
         ax.plot([x], [y], marker, color="k", ms=7, zorder=5, clip_on=False)
         text = f"{word}: {y:.3f} m/s² at L = {x:.2f} m"
         if abs(x - half) < 2 * np.min(np.diff(L)):
-            text += (" = λ/2:\nthe up-step and the down-step reach\nthe top and bottom shoes "
-                     "at the same time")
+            text += (
+                " = λ/2:\nthe up-step and the down-step reach\nthe top and bottom shoes "
+                "at the same time"
+            )
         frac = (x - L[0]) / span
         ha = "right" if frac > 0.75 else "left" if frac < 0.25 else "center"
-        ax.annotate(text, xy=(x, y), xytext=(0, dy), textcoords="offset points", ha=ha,
-                    va="bottom" if dy > 0 else "top", fontsize=9)
+        ax.annotate(
+            text,
+            xy=(x, y),
+            xytext=(0, dy),
+            textcoords="offset points",
+            ha=ha,
+            va="bottom" if dy > 0 else "top",
+            fontsize=9,
+        )
     ax.set_xlim(L[0], L[-1])
     ax.set_ylim(0, 1.35 * max(float(pp.max()), LIMIT))
     ax.set_xlabel("spacing L = $l_1$ + $l_2$ between top and bottom guide shoes [m]")
@@ -507,8 +580,14 @@ def _draw_mode(ax, m: dict, l1: float, l2: float) -> None:
     amp = max(max(abs(v) for v in cab.values()), max(abs(v) for v in rollers))
     s = a_max / amp if amp > 0 else 0.0
     zmin, zmax = -l2 - 0.5, l1 + 0.5
-    arrow = {"arrowstyle": "-|>", "color": "k", "lw": 0.9, "mutation_scale": 8,
-             "shrinkA": 0, "shrinkB": 0}
+    arrow = {
+        "arrowstyle": "-|>",
+        "color": "k",
+        "lw": 0.9,
+        "mutation_scale": 8,
+        "shrinkA": 0,
+        "shrinkB": 0,
+    }
     for sgn in (-1, 1):
         ax.plot([sgn * r_rail] * 2, [zmin, zmax], color="0.55", lw=2.5, solid_capstyle="butt")
     ax.text(-r_rail, zmax, "rail", ha="center", va="bottom", fontsize=9, color="0.4")
@@ -518,13 +597,16 @@ def _draw_mode(ax, m: dict, l1: float, l2: float) -> None:
     xs = np.array([-w, w, w, -w, -w]) + s * np.array([cab[z] for z in zs])
     ax.fill(xs, zs, color="#0072B2", alpha=0.15, lw=0)
     ax.plot(xs, zs, color="#0072B2", lw=1.0)
-    ax.plot([s * cab[-l2], s * cab[l1]], [-l2, l1], color="#0072B2", lw=3,
-            solid_capstyle="round")
+    ax.plot([s * cab[-l2], s * cab[l1]], [-l2, l1], color="#0072B2", lw=3, solid_capstyle="round")
     ax.plot([s * x], [0.0], "+", color="k", ms=9, mew=1.6, zorder=6)
     for z in (l1, -l2):
         if abs(s * cab[z]) > 0.07:
-            ax.annotate("", xy=(s * cab[z], z + 0.25 * np.sign(z)),
-                        xytext=(0, z + 0.25 * np.sign(z)), arrowprops=arrow)
+            ax.annotate(
+                "",
+                xy=(s * cab[z], z + 0.25 * np.sign(z)),
+                xytext=(0, z + 0.25 * np.sign(z)),
+                arrowprops=arrow,
+            )
     for i, xi in enumerate(rollers, start=1):
         z, sg = z_shoe[i], side[i]
         xr = sg * r_roll + s * xi
@@ -532,8 +614,7 @@ def _draw_mode(ax, m: dict, l1: float, l2: float) -> None:
         ax.plot([sg * r_roll], [z], "o", ms=8, mfc="none", mec="0.55", mew=0.8, zorder=4)
         ax.plot([xr], [z], "o", ms=8, color="#D55E00", mec="k", mew=0.5, zorder=5)
         if abs(s * xi) > 0.07:
-            ax.annotate("", xy=(xr, z - 0.28), xytext=(sg * r_roll, z - 0.28),
-                        arrowprops=arrow)
+            ax.annotate("", xy=(xr, z - 0.28), xytext=(sg * r_roll, z - 0.28), arrowprops=arrow)
         ax.text(sg * (r_rail + 0.13), z, str(i), ha="center", va="center", fontsize=9)
     notes = []
     node = m.get("node_height")
@@ -547,8 +628,15 @@ def _draw_mode(ax, m: dict, l1: float, l2: float) -> None:
     if fd > 0 and abs(fd - fn) > 0.01 * fn:
         notes.append(f"damped $f_d$ = {fd:.1f} Hz")
     if notes:
-        ax.text(0.5, 0.015, "\n".join(notes), transform=ax.transAxes, ha="center",
-                va="bottom", fontsize=9)
+        ax.text(
+            0.5,
+            0.015,
+            "\n".join(notes),
+            transform=ax.transAxes,
+            ha="center",
+            va="bottom",
+            fontsize=9,
+        )
     ax.set_xlim(-1.32, 1.32)
     ax.set_ylim(zmin - (0.35 if notes else 0.0), zmax + 0.25)
     ax.set_xticks([])
@@ -569,10 +657,14 @@ def plot_modes(data_dir: Path) -> Figure:
         ax.set_title(_mode_title(m), fontsize=9)
     for ax in axes[:, 0]:
         ax.set_ylabel("height z above the centroid [m]")
-    fig.supxlabel("lateral position (sketch, not to scale; all displacements of a mode share "
-                  "one scale)", fontsize=9)
-    fig.suptitle("Modes of the 6-DOF model: cabin (blue, + centroid) and rollers 1-4 (●; ○ at "
-                 "rest)", fontsize=10)
+    fig.supxlabel(
+        "lateral position (sketch, not to scale; all displacements of a mode share one scale)",
+        fontsize=9,
+    )
+    fig.suptitle(
+        "Modes of the 6-DOF model: cabin (blue, + centroid) and rollers 1-4 (●; ○ at rest)",
+        fontsize=10,
+    )
     return fig
 
 
@@ -594,8 +686,14 @@ def plot_frf(data_dir: Path) -> Figure:
             continue
         c = DISTRIBUTION_COLORS[name]
         ax_m.loglog(f, r["magnitude"], color=c, lw=1.4, label=name)
-        ax_p.semilogx(f, r["phase_deg"], color=c, lw=1.2,
-                      ls="-" if name == "parallel" else (0, (4, 3)), label=name)
+        ax_p.semilogx(
+            f,
+            r["phase_deg"],
+            color=c,
+            lw=1.2,
+            ls="-" if name == "parallel" else (0, (4, 3)),
+            label=name,
+        )
     # Excitation frequencies: models sharing a frequency get one line with alternating dashes.
     groups: dict[float, list[str]] = {}
     for ex in _models(d["excitation_hz"]):
@@ -606,18 +704,27 @@ def plot_frf(data_dir: Path) -> Figure:
         for j, ex in enumerate(exs):
             ls = (4 * j, (4, 4 * (n - 1))) if n > 1 else "--"
             ax_m.axvline(fx, color=MODEL_COLORS[ex], lw=1.6, ls=ls)
-            handles.append(ax_p.axvline(fx, color=MODEL_COLORS[ex], lw=1.6, ls=ls,
-                                        label=f"{ex}: {fx:.2f} Hz"))
-    cabin = sorted((m for m in modes if m["name"].startswith("cabin")),
-                   key=lambda m: m["f_natural"])
+            handles.append(
+                ax_p.axvline(fx, color=MODEL_COLORS[ex], lw=1.6, ls=ls, label=f"{ex}: {fx:.2f} Hz")
+            )
+    cabin = sorted(
+        (m for m in modes if m["name"].startswith("cabin")), key=lambda m: m["f_natural"]
+    )
     for k, m in enumerate(cabin):
         fm = m["f_natural"]
         for ax in (ax_m, ax_p):
             ax.axvline(fm, color="0.3", lw=1.0, ls=":")
         right = k == len(cabin) - 1 and k > 0
-        ax_m.text(fm * (1.04 if right else 0.96), 0.04, f"{m['name']} {fm:.2f} Hz",
-                  rotation=90, ha="left" if right else "right", va="bottom", fontsize=9,
-                  transform=ax_m.get_xaxis_transform())
+        ax_m.text(
+            fm * (1.04 if right else 0.96),
+            0.04,
+            f"{m['name']} {fm:.2f} Hz",
+            rotation=90,
+            ha="left" if right else "right",
+            va="bottom",
+            fontsize=9,
+            transform=ax_m.get_xaxis_transform(),
+        )
     # Above some frequency the notches of the top/bottom-shoe delay are closer than a few grid
     # points: the sampled curve no longer resolves them (shaded).
     mag = np.log(np.asarray(d["response"]["unilateral"]["magnitude"]))
@@ -628,16 +735,28 @@ def plot_frf(data_dir: Path) -> Figure:
         fc = f[notches[close[0]]]
         for ax in (ax_m, ax_p):
             ax.axvspan(fc, f[-1], color="0.92", zorder=0)
-        ax_p.text(np.sqrt(fc * f[-1]), 0.04, f"f > {fc:.0f} Hz: notches closer than\n"
-                  "4 grid points (under-resolved)", ha="center", va="bottom", fontsize=9,
-                  transform=ax_p.get_xaxis_transform(), color="0.3")
+        ax_p.text(
+            np.sqrt(fc * f[-1]),
+            0.04,
+            f"f > {fc:.0f} Hz: notches closer than\n4 grid points (under-resolved)",
+            ha="center",
+            va="bottom",
+            fontsize=9,
+            transform=ax_p.get_xaxis_transform(),
+            color="0.3",
+        )
     ax_m.set_ylabel("|H| [(m/s²)/m]")
     ax_p.set_ylabel("phase [deg]")
     ax_p.set_xlabel("excitation frequency f [Hz]")
     ax_p.set_xlim(f[0], f[-1])
     ax_m.legend(loc="upper left")
-    ax_p.legend(handles=handles, loc="upper left", fontsize=9, title="fundamental at $v_0$",
-                title_fontsize=9)
+    ax_p.legend(
+        handles=handles,
+        loc="upper left",
+        fontsize=9,
+        title="fundamental at $v_0$",
+        title_fontsize=9,
+    )
     ax_m.set_title("FRF: rail displacement → cabin acceleration at the centroid", fontsize=10)
     return fig
 
@@ -663,8 +782,9 @@ def figure_bytes(fig: Figure, fmt: str) -> bytes:
         raise ValueError(f"format {fmt!r}: must be png or svg")
     buf = io.BytesIO()
     with matplotlib.rc_context(STYLE):
-        fig.savefig(buf, format=fmt, dpi=DPI,
-                    metadata=PNG_METADATA if fmt == "png" else SVG_METADATA)
+        fig.savefig(
+            buf, format=fmt, dpi=DPI, metadata=PNG_METADATA if fmt == "png" else SVG_METADATA
+        )
     data = buf.getvalue()
     if fmt == "svg":
         # The DOCTYPE names an external DTD (never needed to render): drop it, so the file
@@ -688,8 +808,10 @@ def write_figure(fig: Figure, out_stem: Path) -> list[Path]:
         The two files written.
     """
     out_stem = Path(out_stem)
-    return [write_bytes(out_stem.with_name(f"{out_stem.name}.{fmt}"), figure_bytes(fig, fmt))
-            for fmt in ("png", "svg")]
+    return [
+        write_bytes(out_stem.with_name(f"{out_stem.name}.{fmt}"), figure_bytes(fig, fmt))
+        for fmt in ("png", "svg")
+    ]
 
 
 def _data_folder(path: Path) -> Path:
@@ -701,15 +823,29 @@ def _data_folder(path: Path) -> Path:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Command-line entry: ``python -m reports.figures NAME [NAME ...] --data DIR --out DIR``."""
-    ap = argparse.ArgumentParser(prog="python -m reports.figures", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("names", nargs="+", choices=list(FIGURES), metavar="NAME",
-                    help=f"one or more of: {' '.join(FIGURES)}")
-    ap.add_argument("--data", default="build/report/data",
-                    help="folder of the data files of reports.compute (default: %(default)s)")
-    ap.add_argument("--out", default="build/report",
-                    help="output folder; figures go to OUT/figures (default: %(default)s)")
+    """Command line: ``python -m elevib.reports.figures NAME [NAME ...] --data DIR --out DIR``."""
+    ap = argparse.ArgumentParser(
+        prog="python -m elevib.reports.figures",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    ap.add_argument(
+        "names",
+        nargs="+",
+        choices=list(FIGURES),
+        metavar="NAME",
+        help=f"one or more of: {' '.join(FIGURES)}",
+    )
+    ap.add_argument(
+        "--data",
+        default="build/report/data",
+        help="folder of the data files of reports.compute (default: %(default)s)",
+    )
+    ap.add_argument(
+        "--out",
+        default="build/report",
+        help="output folder; figures go to OUT/figures (default: %(default)s)",
+    )
     args = ap.parse_args(argv)
     data = _data_folder(Path(args.data))
     out = Path(args.out) / "figures"
@@ -717,8 +853,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         try:
             fig = FIGURES[name](data)
         except FileNotFoundError as exc:
-            print(f"{name}: missing data file {exc.filename} (run reports.compute first)",
-                  file=sys.stderr)
+            print(
+                f"{name}: missing data file {exc.filename} (run reports.compute first)",
+                file=sys.stderr,
+            )
             return 1
         for path in write_figure(fig, out / name):
             print(path)
@@ -728,6 +866,22 @@ def main(argv: Sequence[str] | None = None) -> int:
 if __name__ == "__main__":
     sys.exit(main())
 
-__all__ = ["DISTRIBUTION_COLORS", "FIGURES", "MODEL_COLORS", "STYLE", "envelope", "figure_bytes",
-           "plot_fig6", "plot_fig8", "plot_fig9", "plot_fig10", "plot_fig11", "plot_fig12",
-           "plot_fig13", "plot_fig14", "plot_modes", "plot_frf", "write_figure"]
+__all__ = [
+    "DISTRIBUTION_COLORS",
+    "FIGURES",
+    "MODEL_COLORS",
+    "STYLE",
+    "envelope",
+    "figure_bytes",
+    "plot_fig6",
+    "plot_fig8",
+    "plot_fig9",
+    "plot_fig10",
+    "plot_fig11",
+    "plot_fig12",
+    "plot_fig13",
+    "plot_fig14",
+    "plot_modes",
+    "plot_frf",
+    "write_figure",
+]

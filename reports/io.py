@@ -76,8 +76,12 @@ def read_json(path: str | Path) -> Any:
 def write_csv(path: str | Path, columns: dict[str, Iterable[float]]) -> Path:
     """Write equal-length numeric columns as CSV (header line, ``%.10g`` values) atomically."""
     names = list(columns)
-    cols = [np.asarray(list(columns[n]) if not isinstance(columns[n], np.ndarray)
-                       else columns[n], dtype=float) for n in names]
+    cols = [
+        np.asarray(
+            list(columns[n]) if not isinstance(columns[n], np.ndarray) else columns[n], dtype=float
+        )
+        for n in names
+    ]
     n = {c.size for c in cols}
     if len(n) != 1:
         raise ValueError(f"columns of {path} have different lengths {sorted(n)}")

@@ -16,39 +16,43 @@ from pathlib import Path
 
 import sympy as sp
 
-from derivation.equations import linear_matrices
-from derivation.model import COORDINATE_NAMES, INPUT_NAMES, PARAMETERS, h
-from derivation.state_space import OUTPUT_NAMES, STATE_NAMES, state_space
-from reports.io import write_json
+from elevib.derivation.equations import linear_matrices
+from elevib.derivation.model import COORDINATE_NAMES, INPUT_NAMES, PARAMETERS, h
+from elevib.derivation.state_space import OUTPUT_NAMES, STATE_NAMES, state_space
+from elevib.reports.io import write_json
 
 
 def export(params_file: str | None = None) -> dict:
     """The model as a JSON-ready dict (see the module docstring)."""
-    from sim.params import load_parameters
+    from elevib.sim.params import load_parameters
 
     p = load_parameters(params_file)
     values = dict(zip(PARAMETERS, p.kernel_args(), strict=True)) | {h: 0.0}
     lm = linear_matrices().as_dict()
     ss = state_space()
     mats = lm | {"A": ss.A, "B": ss.B, "C": ss.C, "D": ss.D, "E": ss.E}
-    symbolic = {k: [[sp.sstr(e) for e in m.row(i)] for i in range(m.rows)]
-                for k, m in mats.items()}
+    symbolic = {k: [[sp.sstr(e) for e in m.row(i)] for i in range(m.rows)] for k, m in mats.items()}
     exact = {s: sp.Float(v, 17) for s, v in values.items()}
-    numeric = {k: [[float(e) for e in m.xreplace(exact).row(i)] for i in range(m.rows)]
-               for k, m in mats.items()}
+    numeric = {
+        k: [[float(e) for e in m.xreplace(exact).row(i)] for i in range(m.rows)]
+        for k, m in mats.items()
+    }
     return {
-        "coordinates": list(COORDINATE_NAMES), "inputs": list(INPUT_NAMES),
-        "states": list(STATE_NAMES), "outputs": list(OUTPUT_NAMES),
+        "coordinates": list(COORDINATE_NAMES),
+        "inputs": list(INPUT_NAMES),
+        "states": list(STATE_NAMES),
+        "outputs": list(OUTPUT_NAMES),
         "parameters": [str(s) for s in PARAMETERS] + ["h"],
         "parameter_values": {str(k): float(v) for k, v in values.items()},
-        "symbolic": symbolic, "numeric": numeric,
+        "symbolic": symbolic,
+        "numeric": numeric,
         "params_file": params_file or "sim/data/table1.toml",
     }
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m reports.model_export [--params FILE] [--out build/model.json]``."""
-    ap = argparse.ArgumentParser(prog="python -m reports.model_export", description=__doc__)
+    """``python -m elevib.reports.model_export [--params FILE] [--out build/model.json]``."""
+    ap = argparse.ArgumentParser(prog="python -m elevib.reports.model_export", description=__doc__)
     ap.add_argument("--params", default=None)
     ap.add_argument("--out", default="build/model.json")
     args = ap.parse_args(argv)

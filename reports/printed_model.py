@@ -11,23 +11,24 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
-from derivation.audit import audit_eq1, implied_matrices
-from derivation.equations import linear_matrices
-from derivation.model import PARAMETERS
-from sim.params import Parameters
-from sim.run import EXCITATIONS, LIMIT, Settings, case_inputs, metric
-from sim.solver import simulate, time_grid
-from sim.system import LinearSystem
+from elevib.derivation.audit import audit_eq1, implied_matrices
+from elevib.derivation.equations import linear_matrices
+from elevib.derivation.model import PARAMETERS
+from elevib.sim.params import Parameters
+from elevib.sim.run import EXCITATIONS, LIMIT, Settings, case_inputs, metric
+from elevib.sim.solver import simulate, time_grid
+from elevib.sim.system import LinearSystem
 
 #: Variants: which rows (by coordinate index, 0 = x, 1 = theta, 2.. = rollers) come from the
 #: printed Eq. (1), and a description.
 VARIANTS = {
     "literal": ("every row as printed (lines 1-4, 6, 7+8)", (0, 1, 2, 3, 4, 5)),
-    "printed_rollers": ("roller rows as printed: m0 for the roller mass (lines 1-4)",
-                        (2, 3, 4, 5)),
+    "printed_rollers": ("roller rows as printed: m0 for the roller mass (lines 1-4)", (2, 3, 4, 5)),
     "printed_theta": ("the theta row as printed (lines 7 + 8 read together)", (1,)),
-    "printed_but_x_inertia": ("every row as printed except the x row's inertia term "
-                              "(line 6 prints m0 x4'' for m0 x'')", (1, 2, 3, 4, 5)),
+    "printed_but_x_inertia": (
+        "every row as printed except the x row's inertia term (line 6 prints m0 x4'' for m0 x'')",
+        (1, 2, 3, 4, 5),
+    ),
 }
 
 
@@ -55,8 +56,8 @@ def _system(mats: dict[str, np.ndarray]) -> LinearSystem | str:
     Minv = np.linalg.inv(M)
     A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ R]])
     B = np.vstack([np.zeros((n, Ku.shape[1])), Minv @ Ku])
-    C = A[n:n + 1]  # x'' = (row 0 of the second block) . X + (row 0 of M^-1 Ku) u
-    D = B[n:n + 1]
+    C = A[n : n + 1]  # x'' = (row 0 of the second block) . X + (row 0 of M^-1 Ku) u
+    D = B[n : n + 1]
     return LinearSystem(A, B, C, D, np.zeros_like(D), output_names=("a_h",))
 
 
@@ -71,8 +72,10 @@ def compute_printed(p: Parameters, s: Settings) -> dict:
     t = time_grid(s.duration, s.fs)
     rows_out = []
     for vid, (label, rows) in VARIANTS.items():
-        mats = {k: np.array(sp.lambdify(PARAMETERS, m, "numpy")(*values), dtype=float)
-                for k, m in variant_matrices(rows).items()}
+        mats = {
+            k: np.array(sp.lambdify(PARAMETERS, m, "numpy")(*values), dtype=float)
+            for k, m in variant_matrices(rows).items()
+        }
         sys_ = _system(mats)
         rec = {"id": vid, "label": label, "rows": list(rows), "thresholds_mm": None}
         if isinstance(sys_, str):
@@ -81,10 +84,14 @@ def compute_printed(p: Parameters, s: Settings) -> dict:
             continue
         lam = np.linalg.eigvals(sys_.A)
         stable = bool(np.all(lam.real < 0))
-        rec |= {"status": "ok" if stable else
-                f"unstable: an eigenvalue has real part {np.max(lam.real):+.3f} 1/s, the "
-                "response grows without bound and no limit amplitude exists",
-                "stable": stable, "max_real_eig": float(np.max(lam.real))}
+        rec |= {
+            "status": "ok"
+            if stable
+            else f"unstable: an eigenvalue has real part {np.max(lam.real):+.3f} 1/s, the "
+            "response grows without bound and no limit amplitude exists",
+            "stable": stable,
+            "max_real_eig": float(np.max(lam.real)),
+        }
         if not stable:
             rows_out.append(rec)
             continue

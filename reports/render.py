@@ -1,6 +1,7 @@
 """Render ``results.json`` into ``report.md`` and ``report.html`` with the ``templates/``.
 
-``python -m reports.render --results DIR/results.json --out DIR`` writes ``DIR/report.md`` and
+``python -m elevib.reports.render --results DIR/results.json --out DIR`` writes
+``DIR/report.md`` and
 ``DIR/report.html`` atomically.  The words live in the templates; this module only loads them,
 registers the filters below and writes the output.
 
@@ -45,16 +46,17 @@ import math
 import re
 import sys
 from collections.abc import Iterable
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
 import jinja2
 from markupsafe import Markup, escape
 
-from reports.io import read_json, write_text
-from reports.unicode_math import bold_letters
+from elevib.reports.io import read_json, write_text
+from elevib.reports.unicode_math import bold_letters
 
-TEMPLATES = Path(__file__).resolve().parent.parent / "templates"
+TEMPLATES = resources.files("elevib.templates")
 MATHML_NS = "http://www.w3.org/1998/Math/MathML"
 
 _SUPERSCRIPT = str.maketrans(
@@ -516,7 +518,7 @@ def load_results(path: Path) -> dict:
         if not deriv.exists():
             raise SystemExit(
                 f"{path} has no derivation and {deriv} does not exist: run "
-                f"`python -m reports.derivation_doc --out {path.parent}` first"
+                f"`python -m elevib.reports.derivation_doc --out {path.parent}` first"
             )
         results["derivation"] = read_json(deriv)
     return results
@@ -531,9 +533,9 @@ def render(results: dict, templates: Path = TEMPLATES) -> dict[str, str]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m reports.render --results DIR/results.json --out DIR``."""
+    """``python -m elevib.reports.render --results DIR/results.json --out DIR``."""
     ap = argparse.ArgumentParser(
-        prog="python -m reports.render", description="Render report.md and report.html."
+        prog="python -m elevib.reports.render", description="Render report.md and report.html."
     )
     ap.add_argument("--results", required=True, type=Path)
     ap.add_argument("--out", required=True, type=Path)

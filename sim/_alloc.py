@@ -32,6 +32,7 @@ def tune(threshold: int = 256 * 1024 * 1024) -> bool:
         return False
     mallopt.argtypes = (ctypes.c_int, ctypes.c_int)
     ok = bool(mallopt(_M_TRIM_THRESHOLD, threshold)) and bool(
-        mallopt(_M_MMAP_THRESHOLD, min(threshold, 32 * 1024 * 1024)))
+        mallopt(_M_MMAP_THRESHOLD, min(threshold, 32 * 1024 * 1024))
+    )
     _DONE = ok
     return ok

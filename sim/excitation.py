@@ -45,7 +45,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from sim.params import Parameters
+from elevib.sim.params import Parameters
 
 __all__ = [
     "DEFAULT_PERIODS",

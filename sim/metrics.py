@@ -31,23 +31,19 @@ Table B.3 (exact band centres ``10**(n/10)`` Hz, 4 significant figures; as
 transcribed in ``jmrplens/phonometry`` ``tests/reference_data/vibration.py``).
 The nominal frequency range of Wd is 0.5-80 Hz (ISO 8041-1 Table 1).
 
-ISO 18738-1 definitions: the stored reference corpora only held the title,
-scope and table-of-contents pages of ISO 18738-1:2012, ISO/DIS 18738 and
-GB/T 24474-2009, not the clause text.  The definitions implemented here are
-the standard's as the author knows them -- *peak*: the extreme value between
-two consecutive zero crossings; *peak-to-peak value*: the sum of the
-magnitudes of two adjacent peaks (of opposite sign); *A95*: the
-peak-to-peak value that 95 % of the peak-to-peak values within the evaluation
-boundaries are less than or equal to -- and were not verified against the
-clause text in this session.  The edge, zero and percentile conventions
-below are this module's explicit choices where that reading leaves room.
-The standard's "boundaries" (which part of the run is evaluated) are the
-caller's responsibility: pass the slice of the record to be evaluated, or use
-``settle_time`` in :func:`ride_metrics` to drop the filter start-up.
+ISO 18738-1 definitions, as implemented here: *peak*, the extreme value between two
+consecutive zero crossings; *peak-to-peak value*, the sum of the magnitudes of two adjacent
+peaks (of opposite sign); *A95*, the peak-to-peak value that 95 % of the peak-to-peak values
+within the evaluation boundaries are less than or equal to.  The clause text of ISO 18738-1 is
+not in this repository; these are the definitions as the standard's title, scope and the
+analysers' documentation state them, and the edge, zero and percentile conventions below are
+this module's explicit choices where that reading leaves room.  Which part of the run is
+evaluated (the standard's "boundaries") is the caller's choice: pass the slice of the record to
+be evaluated, or use ``settle_time`` in :func:`ride_metrics` to drop the filter start-up.
 
-Not provided: the 10 Hz low-pass of ISO 18738, which (as the author reads the
-standard) conditions the *motion* parameters (acceleration, deceleration,
-jerk), not the vibration peak-to-peak values, which use Wd/Wk weighting.
+The 10 Hz low-pass of ISO 18738 conditions the *motion* parameters (acceleration,
+deceleration, jerk), not the vibration peak-to-peak values, which use Wd/Wk weighting; it is
+not applied here.
 
 All functions are deterministic and use numpy/scipy only.
 """

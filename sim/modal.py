@@ -20,9 +20,9 @@ import numpy as np
 import scipy.linalg
 from scipy.optimize import linear_sum_assignment
 
-from sim import _kernels
-from sim.excitation import channel_offsets, distribution_signs
-from sim.params import Parameters
+from elevib.sim import _kernels
+from elevib.sim.excitation import channel_offsets, distribution_signs
+from elevib.sim.params import Parameters
 
 __all__ = [
     "Mode",
@@ -100,9 +100,20 @@ class Mode:
 
 
 def _normalize(v: np.ndarray) -> np.ndarray:
-    """Scale so the entry of largest modulus is exactly ``+1`` (the first one, among ties)."""
+    """Scale so the largest modulus is exactly 1 and the reference entry is exactly ``+1``.
+
+    The reference entry is the first whose modulus lies within 1e-9 of the largest, so that two
+    entries tied up to rounding (symmetric top/bottom or left/right shoes) give the same sign on
+    every machine.  Dividing by it leaves its tied partner at ``1 ± 1e-13``; dividing again by the
+    largest modulus and setting the reference to ``1.0`` makes ``max|shape| == 1.0`` and
+    ``max(shape) == 1.0`` exact by construction (the change is below 1e-12 relative).
+    """
     a = np.abs(v)
-    return v / v[np.flatnonzero(a >= (1 - 1e-9) * a.max())[0]]
+    ref = int(np.flatnonzero(a >= (1 - 1e-9) * a.max())[0])
+    w = v / v[ref]
+    w = w / np.max(np.abs(w))
+    w[ref] = 1.0
+    return w
 
 
 def _resolve_cluster(phi: np.ndarray, M: np.ndarray) -> np.ndarray:

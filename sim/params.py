@@ -26,7 +26,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from sim._kernels import PARAMETER_NAMES
+from elevib.sim._kernels import PARAMETER_NAMES
 
 __all__ = [
     "DEFAULT_FILE",
@@ -38,7 +38,7 @@ __all__ = [
 ]
 
 #: Name of the packaged Table-1 file (inside the ``sim`` package).
-DEFAULT_FILE = "data/table1.toml"
+DEFAULT_FILE = "table1.toml"
 
 
 class ParameterError(ValueError):
@@ -557,8 +557,10 @@ def load_parameters(
         Missing/unreadable/non-TOML file, unknown section or key, non-numeric (booleans and
         strings included), non-finite or out-of-range value.
     """
-    default_text = resources.files("sim").joinpath(DEFAULT_FILE).read_text(encoding="utf-8")
-    layers = [_parse(Path(DEFAULT_FILE).name, default_text)]
+    default_text = (
+        resources.files("elevib.sim.data").joinpath(DEFAULT_FILE).read_text(encoding="utf-8")
+    )
+    layers = [_parse(DEFAULT_FILE, default_text)]
     if path is not None:
         layers.append(_read_file(path))
     if overrides is not None:

@@ -10,12 +10,18 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from sim.system import LinearSystem
+from elevib.sim.system import LinearSystem
 
 
-def reference_response(system: LinearSystem, u, t: np.ndarray, output: str,
-                       x0: np.ndarray | None = None, rtol: float = 1e-12,
-                       atol: float = 1e-18) -> np.ndarray:
+def reference_response(
+    system: LinearSystem,
+    u,
+    t: np.ndarray,
+    output: str,
+    x0: np.ndarray | None = None,
+    rtol: float = 1e-12,
+    atol: float = 1e-18,
+) -> np.ndarray:
     """``C[output] X(t)`` by DOP853 between the knots of the piecewise-linear input ``u``.
 
     The state is continuous across a knot (see :mod:`derivation.state_space`), so each interval

@@ -12,11 +12,11 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
-from sim import metrics as _metrics
-from sim.excitation import DEFAULT_PERIODS, DISTRIBUTIONS, LEADS, rail_inputs
-from sim.params import Parameters
-from sim.solver import Response, periodic_initial_state, sample_input, simulate, time_grid
-from sim.system import LinearSystem
+from elevib.sim import metrics as _metrics
+from elevib.sim.excitation import DEFAULT_PERIODS, DISTRIBUTIONS, LEADS, rail_inputs
+from elevib.sim.params import Parameters
+from elevib.sim.solver import Response, periodic_initial_state, sample_input, simulate, time_grid
+from elevib.sim.system import LinearSystem
 
 EXCITATIONS: tuple[str, ...] = tuple(DEFAULT_PERIODS)
 INITIAL_STATES = ("rest", "static", "periodic")
@@ -82,8 +82,11 @@ class Settings:
             if not (isinstance(v, int | float) and np.isfinite(v) and v > 0):
                 bad(name, v, "a finite number > 0")
         if self.duration * self.fs + 1 > MAX_SAMPLES:
-            bad("duration * fs", self.duration * self.fs,
-                f"at most {MAX_SAMPLES:.0e} samples (a longer record does not fit in memory)")
+            bad(
+                "duration * fs",
+                self.duration * self.fs,
+                f"at most {MAX_SAMPLES:.0e} samples (a longer record does not fit in memory)",
+            )
         if self.initial_state not in INITIAL_STATES:
             bad("initial_state", self.initial_state, f"one of {', '.join(INITIAL_STATES)}")
         if self.metric not in METRICS:
@@ -115,7 +118,8 @@ def check_case(excitation: str, distribution: str, amplitude: float) -> None:
         raise ValueError(f"excitation = {excitation!r}: must be one of {', '.join(EXCITATIONS)}")
     if distribution not in DISTRIBUTIONS:
         raise ValueError(
-            f"distribution = {distribution!r}: must be one of {', '.join(DISTRIBUTIONS)}")
+            f"distribution = {distribution!r}: must be one of {', '.join(DISTRIBUTIONS)}"
+        )
     if not (np.isfinite(amplitude) and 0 <= amplitude <= 0.1):
         raise ValueError(f"amplitude = {amplitude!r} m: must be in [0, 0.1] m")
 
@@ -152,12 +156,15 @@ def resolution_check(system: LinearSystem, fs: float, output: str = "a_h") -> li
         need = SAMPLES_PER_PERIOD * f
         if fs < need:
             zeta = -mf.lam[m].real / abs(mf.lam[m])
-            kind = "cabin" if np.max(np.abs(mf.V[:2, m])) >= np.max(np.abs(mf.V[2:6, m])) \
-                else "roller"
-            out.append(f"fs = {fs:g} Hz under-resolves the {kind} mode at {f:.2f} Hz "
-                       f"(zeta = {zeta:.3f}) seen in {output}: use fs >= {need:.0f} Hz "
-                       f"({SAMPLES_PER_PERIOD} samples per period). The solver is still exact "
-                       "at the samples; peaks between samples are missed.")
+            kind = (
+                "cabin" if np.max(np.abs(mf.V[:2, m])) >= np.max(np.abs(mf.V[2:6, m])) else "roller"
+            )
+            out.append(
+                f"fs = {fs:g} Hz under-resolves the {kind} mode at {f:.2f} Hz "
+                f"(zeta = {zeta:.3f}) seen in {output}: use fs >= {need:.0f} Hz "
+                f"({SAMPLES_PER_PERIOD} samples per period). The solver is still exact "
+                "at the samples; peaks between samples are missed."
+            )
     return out
 
 
@@ -169,12 +176,14 @@ def case_system(params: Parameters, settings: Settings) -> LinearSystem:
     if not (-params.l2 - 1e-12 <= settings.height <= params.l1 + 1e-12):
         raise ValueError(
             f"height = {settings.height:g} m: must be in [{-params.l2:g}, {params.l1:g}] m, on "
-            "the cabin between the bottom (-l2) and top (+l1) guide shoes")
+            "the cabin between the bottom (-l2) and top (+l1) guide shoes"
+        )
     return LinearSystem.from_parameters(params, height=settings.height)
 
 
-def initial_state(system: LinearSystem, u, params: Parameters, excitation: str,
-                  settings: Settings) -> np.ndarray:
+def initial_state(
+    system: LinearSystem, u, params: Parameters, excitation: str, settings: Settings
+) -> np.ndarray:
     """The state at ``t = 0`` chosen by ``settings.initial_state``."""
     n = system.n_states // 2
     u0 = np.asarray(u.right)[:, 0]
@@ -184,15 +193,23 @@ def initial_state(system: LinearSystem, u, params: Parameters, excitation: str,
     if settings.initial_state == "static":
         # Static equilibrium: A X + B u0 = 0.
         return np.linalg.solve(system.A, -system.B @ u0)
-    return periodic_initial_state(system, u, temporal_period(params, excitation, settings),
-                                  settings.fs)
+    return periodic_initial_state(
+        system, u, temporal_period(params, excitation, settings), settings.fs
+    )
 
 
-def response(params: Parameters, excitation: str = "stepped", distribution: str = "unilateral",
-             amplitude: float = 1e-3, settings: Settings | None = None,
-             outputs: str | tuple[str, ...] | None = "a_h", system: LinearSystem | None = None,
-             final_state: bool = True, engine: str = "lapack",
-             inputs=None) -> Response:
+def response(
+    params: Parameters,
+    excitation: str = "stepped",
+    distribution: str = "unilateral",
+    amplitude: float = 1e-3,
+    settings: Settings | None = None,
+    outputs: str | tuple[str, ...] | None = "a_h",
+    system: LinearSystem | None = None,
+    final_state: bool = True,
+    engine: str = "lapack",
+    inputs=None,
+) -> Response:
     """Simulate one case.
 
     Parameters
@@ -231,18 +248,28 @@ def response(params: Parameters, excitation: str = "stepped", distribution: str 
     u, sampled = inputs or case_inputs(params, excitation, distribution, amplitude, settings)
     x0 = initial_state(system, u, params, excitation, settings)
     t = time_grid(settings.duration, settings.fs)
-    return simulate(system, sampled, t, x0=x0, outputs=outputs, final_state=final_state,
-                    engine=engine)
+    return simulate(
+        system, sampled, t, x0=x0, outputs=outputs, final_state=final_state, engine=engine
+    )
 
 
-def case_inputs(params: Parameters, excitation: str, distribution: str, amplitude: float,
-                settings: Settings) -> tuple:
+def case_inputs(
+    params: Parameters, excitation: str, distribution: str, amplitude: float, settings: Settings
+) -> tuple:
     """The rail inputs of a case and their resolution on the record's time grid."""
     t_input = settings.duration
     if settings.initial_state == "periodic":
         t_input = max(t_input, temporal_period(params, excitation, settings))
-    u = rail_inputs(excitation, distribution, amplitude, params, t_input, settings.fs,
-                    period=settings.period, lead=settings.lead)
+    u = rail_inputs(
+        excitation,
+        distribution,
+        amplitude,
+        params,
+        t_input,
+        settings.fs,
+        period=settings.period,
+        lead=settings.lead,
+    )
     return u, sample_input(u, time_grid(settings.duration, settings.fs))
 
 
@@ -253,7 +280,7 @@ def metric(signal: np.ndarray, settings: Settings) -> float:
         # Weight the whole record first, so the filter's own start-up is not inside the window.
         a = _metrics.apply_wd(a, settings.fs)
     if settings.skip > 0:
-        a = a[int(round(settings.skip * settings.fs)):]
+        a = a[int(round(settings.skip * settings.fs)) :]
     if settings.metric == "literal":
         return _metrics.peak_to_peak_literal(a)
     if settings.metric == "iso_max":
@@ -261,12 +288,26 @@ def metric(signal: np.ndarray, settings: Settings) -> float:
     return _metrics.a95(a)
 
 
-def peak_to_peak(params: Parameters, excitation: str = "stepped",
-                 distribution: str = "unilateral", amplitude: float = 1e-3,
-                 settings: Settings | None = None, system: LinearSystem | None = None,
-                 engine: str = "lapack") -> float:
+def peak_to_peak(
+    params: Parameters,
+    excitation: str = "stepped",
+    distribution: str = "unilateral",
+    amplitude: float = 1e-3,
+    settings: Settings | None = None,
+    system: LinearSystem | None = None,
+    engine: str = "lapack",
+) -> float:
     """The cabin's peak-to-peak acceleration metric for one case [m/s^2]."""
     settings = settings or Settings()
-    r = response(params, excitation, distribution, amplitude, settings, outputs="a_h",
-                 system=system, final_state=False, engine=engine)
+    r = response(
+        params,
+        excitation,
+        distribution,
+        amplitude,
+        settings,
+        outputs="a_h",
+        system=system,
+        final_state=False,
+        engine=engine,
+    )
     return metric(r.y[0], settings)

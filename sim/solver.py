@@ -37,7 +37,7 @@ from typing import Protocol
 import numpy as np
 from scipy.linalg import expm, lapack
 
-from sim.system import LinearSystem
+from elevib.sim.system import LinearSystem
 
 #: Condition number of the eigenvector matrix above which the modal method is not used.
 MAX_MODAL_CONDITION = 1e8
@@ -150,9 +150,16 @@ class SampledInput:
 
     def scaled(self, factor: float) -> SampledInput:
         """The same input multiplied by ``factor`` (the knots do not move)."""
-        return SampledInput(self.plus * factor, self.minus * factor, self.slope * factor,
-                            self.sub_k, self.sub_a, self.sub_b, self.sub_start * factor,
-                            self.sub_end * factor)
+        return SampledInput(
+            self.plus * factor,
+            self.minus * factor,
+            self.slope * factor,
+            self.sub_k,
+            self.sub_a,
+            self.sub_b,
+            self.sub_start * factor,
+            self.sub_end * factor,
+        )
 
 
 def time_grid(t_end: float, fs: float, t_start: float = 0.0) -> np.ndarray:
@@ -175,8 +182,9 @@ def sample_input(u: PiecewiseLinearLike, t: np.ndarray) -> SampledInput:
     L = np.asarray(u.left, dtype=float)
     R = np.asarray(u.right, dtype=float)
     if T.ndim != 1 or L.ndim != 2 or L.shape != R.shape or L.shape[1] != T.size or T.size < 2:
-        raise ValueError("input must have knot times t (K,) and left/right limits (n_in, K), "
-                         "K >= 2")
+        raise ValueError(
+            "input must have knot times t (K,) and left/right limits (n_in, K), K >= 2"
+        )
     if np.any(np.diff(T) <= 0):
         raise ValueError("input knot times must be strictly increasing")
     h = t[1] - t[0]
@@ -217,7 +225,9 @@ def sample_input(u: PiecewiseLinearLike, t: np.ndarray) -> SampledInput:
     sub_k = np.concatenate((ks, kl))
     order = np.argsort(sub_k, kind="stable")
     return SampledInput(
-        plus=plus, minus=minus, slope=slope,
+        plus=plus,
+        minus=minus,
+        slope=slope,
         sub_k=sub_k[order],
         sub_a=np.concatenate((a1, T[idx[last]]))[order],
         sub_b=np.concatenate((T[idx], t[kl + 1]))[order],
@@ -262,8 +272,14 @@ def _foh_weights(lam: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray, np.
     return np.exp(z), _phi1(z) * h - p2, p2
 
 
-def _interior_corrections(t: np.ndarray, s: SampledInput, lam: np.ndarray, Gm: np.ndarray,
-                          alpha: np.ndarray, beta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _interior_corrections(
+    t: np.ndarray,
+    s: SampledInput,
+    lam: np.ndarray,
+    Gm: np.ndarray,
+    alpha: np.ndarray,
+    beta: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
     """Exact modal forcing minus the plain hold's, for every interval with knots inside it.
 
     Returns the interval indices (M,) and the corrections (n_rep, M).  Over a sub-interval
@@ -281,14 +297,21 @@ def _interior_corrections(t: np.ndarray, s: SampledInput, lam: np.ndarray, Gm: n
     contrib = decay * ((p1 - p2) * _cmatmul(Gm, s.sub_start) + p2 * _cmatmul(Gm, s.sub_end))
     exact = np.zeros((lam.size, ks.size), dtype=complex)
     np.add.at(exact.T, inverse, contrib.T)
-    plain = (alpha[:, None] * _cmatmul(Gm, s.plus[:, ks])
-             + beta[:, None] * _cmatmul(Gm, s.minus[:, ks + 1]))
+    plain = alpha[:, None] * _cmatmul(Gm, s.plus[:, ks]) + beta[:, None] * _cmatmul(
+        Gm, s.minus[:, ks + 1]
+    )
     return ks, exact - plain
 
 
-def _simulate_modal(system: LinearSystem, t: np.ndarray, s: SampledInput, x0: np.ndarray,
-                    rows: np.ndarray, want_final: bool, engine: str,
-                    ) -> tuple[np.ndarray, np.ndarray | None]:
+def _simulate_modal(
+    system: LinearSystem,
+    t: np.ndarray,
+    s: SampledInput,
+    x0: np.ndarray,
+    rows: np.ndarray,
+    want_final: bool,
+    engine: str,
+) -> tuple[np.ndarray, np.ndarray | None]:
     mf = system.modal
     h = t[1] - t[0]
     Cm = (system.C[rows] @ mf.V) * mf.weight[None, :]
@@ -339,8 +362,7 @@ def _simulate_modal(system: LinearSystem, t: np.ndarray, s: SampledInput, x0: np
         y = rho.reshape(n_out, n_rep, N).sum(axis=1)
         return y, x_last
     # General case: modal states, one complex first-order recurrence per mode.
-    f = _cmatmul(Gm * alpha[:, None], s.plus[:, :-1]) + _cmatmul(Gm * beta[:, None],
-                                                                  s.minus[:, 1:])
+    f = _cmatmul(Gm * alpha[:, None], s.plus[:, :-1]) + _cmatmul(Gm * beta[:, None], s.minus[:, 1:])
     f[:, corr_k] += corr
     drive = np.empty((n_rep, N), dtype=complex)
     drive[:, 0] = eta0
@@ -360,17 +382,18 @@ def foh_matrices(A: np.ndarray, B: np.ndarray, h: float) -> tuple[np.ndarray, ..
     n, m = B.shape
     blk = np.zeros((n + 2 * m, n + 2 * m))
     blk[:n, :n] = A * h
-    blk[:n, n:n + m] = B * h
-    blk[n:n + m, n + m:] = np.eye(m)
+    blk[:n, n : n + m] = B * h
+    blk[n : n + m, n + m :] = np.eye(m)
     e = expm(blk)
     Ad = e[:n, :n]
-    Bd1 = e[:n, n + m:]
-    Bd0 = e[:n, n:n + m] - Bd1
+    Bd1 = e[:n, n + m :]
+    Bd0 = e[:n, n : n + m] - Bd1
     return Ad, Bd0, Bd1
 
 
-def _simulate_expm(system: LinearSystem, t: np.ndarray, s: SampledInput, x0: np.ndarray,
-                   rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _simulate_expm(
+    system: LinearSystem, t: np.ndarray, s: SampledInput, x0: np.ndarray, rows: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     h = t[1] - t[0]
     Ad, Bd0, Bd1 = foh_matrices(system.A, system.B, h)
     N = t.size
@@ -390,10 +413,16 @@ def _simulate_expm(system: LinearSystem, t: np.ndarray, s: SampledInput, x0: np.
     return y, X[:, -1]
 
 
-def simulate(system: LinearSystem, u: PiecewiseLinearLike | SampledInput, t: np.ndarray,
-             x0: np.ndarray | None = None, outputs: str | tuple[str, ...] | None = None,
-             method: str = "modal", final_state: bool = True,
-             engine: str = "lapack") -> Response:
+def simulate(
+    system: LinearSystem,
+    u: PiecewiseLinearLike | SampledInput,
+    t: np.ndarray,
+    x0: np.ndarray | None = None,
+    outputs: str | tuple[str, ...] | None = None,
+    method: str = "modal",
+    final_state: bool = True,
+    engine: str = "lapack",
+) -> Response:
     """Exact response of ``system`` to the piecewise-linear input ``u``, sampled at ``t``.
 
     Parameters
@@ -441,11 +470,11 @@ def simulate(system: LinearSystem, u: PiecewiseLinearLike | SampledInput, t: np.
     if s.plus.shape[1] != t.size:
         raise ValueError(f"the sampled input has {s.plus.shape[1]} samples; t has {t.size}")
     if s.plus.shape[0] != system.n_inputs:
-        raise ValueError(f"input has {s.plus.shape[0]} channels; the system takes "
-                         f"{system.n_inputs}")
+        raise ValueError(
+            f"input has {s.plus.shape[0]} channels; the system takes {system.n_inputs}"
+        )
     if method == "modal" and system.modal.condition <= MAX_MODAL_CONDITION:
-        y, x_last = _simulate_modal(system, t, s, x0, rows, want_final=final_state,
-                                    engine=engine)
+        y, x_last = _simulate_modal(system, t, s, x0, rows, want_final=final_state, engine=engine)
     else:
         y, x_last = _simulate_expm(system, t, s, x0, rows)
     y = y + system.D[rows] @ s.plus + system.E[rows] @ s.slope
@@ -453,8 +482,9 @@ def simulate(system: LinearSystem, u: PiecewiseLinearLike | SampledInput, t: np.
     return Response(t=t, y=y, names=names, final_state=x_last)
 
 
-def periodic_initial_state(system: LinearSystem, u: PiecewiseLinearLike, period: float,
-                           fs: float, t_start: float = 0.0) -> np.ndarray:
+def periodic_initial_state(
+    system: LinearSystem, u: PiecewiseLinearLike, period: float, fs: float, t_start: float = 0.0
+) -> np.ndarray:
     """The state at ``t_start`` of the periodic steady state under a ``period``-periodic input.
 
     Solves ``X(t_start + period) = X(t_start)`` exactly:

@@ -12,9 +12,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sim.excitation import PiecewiseLinear
-from sim.params import Parameters
-from sim.run import Settings, case_inputs, case_system, check_case, metric, response
+from elevib.sim.excitation import PiecewiseLinear
+from elevib.sim.params import Parameters
+from elevib.sim.run import Settings, case_inputs, case_system, check_case, metric, response
 
 #: Sweeps of at least this many points import ``scipy.signal`` for its faster ``lfilter``.
 LFILTER_POINTS = 750
@@ -44,14 +44,22 @@ class Variable:
 
 VARIABLES: dict[str, Variable] = {
     "amplitude": Variable("amplitude", "mm", 1e-3, "excitation amplitude H (Fig. 10)"),
-    "velocity": Variable("velocity", "m/s", 1.0,
-                         "running velocity v0; the rail's spatial period is fixed, so the "
-                         "excitation frequency is v0 / period (Fig. 11)"),
-    "load": Variable("load", "kg", 1.0,
-                     "passenger load; m0 = cabin and frame + load + 4 m_b (Fig. 12)"),
-    "spacing": Variable("spacing", "m", 1.0,
-                        "shoe spacing L = l1 + l2 with the centroid fixed, "
-                        "see Parameters.with_spacing (Fig. 13)"),
+    "velocity": Variable(
+        "velocity",
+        "m/s",
+        1.0,
+        "running velocity v0; the rail's spatial period is fixed, so the "
+        "excitation frequency is v0 / period (Fig. 11)",
+    ),
+    "load": Variable(
+        "load", "kg", 1.0, "passenger load; m0 = cabin and frame + load + 4 m_b (Fig. 12)"
+    ),
+    "spacing": Variable(
+        "spacing",
+        "m",
+        1.0,
+        "shoe spacing L = l1 + l2 with the centroid fixed, see Parameters.with_spacing (Fig. 13)",
+    ),
     "k2": Variable("k2", "N/mm", 1e3, "guide-shoe spring stiffness k2 (Fig. 14)"),
 }
 
@@ -76,11 +84,17 @@ class SweepPoint:
     metric: float
 
 
-def sweep(variable: str, values: Iterable[float], excitation: str = "stepped",
-          distribution: str = "unilateral", amplitude: float = 1e-3,
-          params: Parameters | None = None, settings: Settings | None = None,
-          progress: Callable[[int], None] | None = None,
-          engine: str = "auto") -> Iterator[SweepPoint]:
+def sweep(
+    variable: str,
+    values: Iterable[float],
+    excitation: str = "stepped",
+    distribution: str = "unilateral",
+    amplitude: float = 1e-3,
+    params: Parameters | None = None,
+    settings: Settings | None = None,
+    progress: Callable[[int], None] | None = None,
+    engine: str = "auto",
+) -> Iterator[SweepPoint]:
     """Vary one quantity and stream the cabin's peak-to-peak metric.
 
     Parameters
@@ -109,15 +123,14 @@ def sweep(variable: str, values: Iterable[float], excitation: str = "stepped",
     if variable not in VARIABLES:
         raise ValueError(f"variable = {variable!r}: must be one of {', '.join(VARIABLES)}")
     if params is None:
-        from sim.params import load_parameters
+        from elevib.sim.params import load_parameters
 
         params = load_parameters()
     settings = settings or Settings()
     check_case(excitation, distribution, amplitude)
     if engine == "auto":
         n = len(values) if hasattr(values, "__len__") else 0
-        engine = "lfilter" if ("scipy.signal" in sys.modules or n >= LFILTER_POINTS) \
-            else "lapack"
+        engine = "lfilter" if ("scipy.signal" in sys.modules or n >= LFILTER_POINTS) else "lapack"
     scale = VARIABLES[variable].scale
     system = case_system(params, settings) if variable == "amplitude" else None
     # Rails that the variable does not change are built once (k2 and load change only the
@@ -135,13 +148,25 @@ def sweep(variable: str, values: Iterable[float], excitation: str = "stepped",
         if variable == "amplitude":
             p, amp, sys_ = params, v * scale, system
             rails = fixed[0]
-            inputs = (PiecewiseLinear(rails.t, rails.left * amp, rails.right * amp),
-                      fixed[1].scaled(amp))
+            inputs = (
+                PiecewiseLinear(rails.t, rails.left * amp, rails.right * amp),
+                fixed[1].scaled(amp),
+            )
         else:
             p, amp = _apply(params, variable, v * scale), amplitude
             sys_ = case_system(p, settings)
-        r = response(p, excitation, distribution, amp, settings, outputs="a_h", system=sys_,
-                     final_state=False, engine=engine, inputs=inputs)
+        r = response(
+            p,
+            excitation,
+            distribution,
+            amp,
+            settings,
+            outputs="a_h",
+            system=sys_,
+            final_state=False,
+            engine=engine,
+            inputs=inputs,
+        )
         point = SweepPoint(v, metric(r.y[0], settings))
         if progress is not None:
             progress(n)

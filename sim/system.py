@@ -12,7 +12,7 @@ from functools import cached_property
 
 import numpy as np
 
-from sim import _kernels
+from elevib.sim import _kernels
 
 
 @dataclass(frozen=True)

@@ -10,9 +10,9 @@ import pandas as pd
 import pytest
 import sympy as sp
 
-from derivation import audit, paper
-from derivation.equations import linear_equations
-from derivation.model import m0, m1, q, qd, qdd, u, ud
+from elevib.derivation import audit, paper
+from elevib.derivation.equations import linear_equations
+from elevib.derivation.model import m0, m1, q, qd, qdd, u, ud
 
 x, theta, x1, x2, x3, x4 = q
 x_dot, theta_dot, x1_dot, x2_dot, x3_dot, x4_dot = qd

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from reports.cli import main
+from elevib.reports.cli import main
 
 GOOD = {"cabin": "", "shoe": "", "run": "", "roller": "", "rail": ""}
 
@@ -57,8 +57,9 @@ PARAM_CASES = [
 def test_bad_parameter_file(tmp_path, capsys, text, words):
     out = tmp_path / "out"
     out.mkdir()
-    code, err = run(["simulate", "--params", toml(tmp_path, text), "--out",
-                     str(out / "s.csv")], capsys)
+    code, err = run(
+        ["simulate", "--params", toml(tmp_path, text), "--out", str(out / "s.csv")], capsys
+    )
     assert code == 2
     line = err.strip()
     assert "\n" not in line and "Traceback" not in line, err
@@ -99,8 +100,9 @@ def test_bad_option(tmp_path, capsys, argv, words):
 
 
 def test_unwritable_output(tmp_path, capsys):
-    code, err = run(["simulate", "--duration", "1", "--out", str(tmp_path / "no" / "s.csv")],
-                    capsys)
+    code, err = run(
+        ["simulate", "--duration", "1", "--out", str(tmp_path / "no" / "s.csv")], capsys
+    )
     assert code == 2 and "does not exist" in err and "--out" in err
     code, err = run(["simulate", "--duration", "1", "--out", str(tmp_path)], capsys)
     assert code == 2 and "is a folder" in err
@@ -114,7 +116,7 @@ def test_params_folder_instead_of_file(tmp_path, capsys):
 
 def test_failed_write_leaves_previous_file_intact(tmp_path, monkeypatch):
     """Atomic writes: an error while writing keeps the old file and leaves no temporary."""
-    from reports import io
+    from elevib.reports import io
 
     target = tmp_path / "r.json"
     io.write_json(target, {"a": 1})

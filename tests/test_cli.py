@@ -14,30 +14,51 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def elevib(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "reports.cli", *args], cwd=cwd,
-                          capture_output=True, text=True, timeout=120)
+    return subprocess.run(
+        [sys.executable, "-m", "elevib.reports.cli", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
 
 
 def test_readme_python_example_runs():
     text = (ROOT / "README.md").read_text()
     blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)
     assert blocks, "README has no Python example"
-    out = subprocess.run([sys.executable, "-c", blocks[0]], cwd=ROOT, capture_output=True,
-                         text=True, timeout=120, check=True).stdout
+    out = subprocess.run(
+        [sys.executable, "-c", blocks[0]],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=True,
+    ).stdout
     assert "max peak-to-peak" in out and "Hz" in out
 
 
 def test_simulate_json_matches_the_library():
-    from sim.params import load_parameters
-    from sim.run import Settings, peak_to_peak
+    from elevib.sim.params import load_parameters
+    from elevib.sim.run import Settings, peak_to_peak
 
-    r = elevib("simulate", "--excitation", "pulsed", "--amplitude-mm", "2", "--distribution",
-               "parallel", "--duration", "5", "--json")
+    r = elevib(
+        "simulate",
+        "--excitation",
+        "pulsed",
+        "--amplitude-mm",
+        "2",
+        "--distribution",
+        "parallel",
+        "--duration",
+        "5",
+        "--json",
+    )
     assert r.returncode == 0, r.stderr
     res = json.loads(r.stdout)
     want = peak_to_peak(load_parameters(), "pulsed", "parallel", 2e-3, Settings(duration=5.0))
     assert res["metric"]["value_m_s2"] == pytest.approx(want, rel=1e-9)
-    assert res["case"]["amplitude_mm"] == 2.0
+    assert res["case"]["amplitude_mm"] == pytest.approx(2.0, rel=1e-12)
 
 
 def test_simulate_writes_series(tmp_path):
@@ -56,11 +77,12 @@ def test_modes_json():
 
 
 def test_sweep_json():
-    r = elevib("sweep", "k2", "--from", "60", "--to", "90", "--step", "30", "--duration", "4",
-               "--json")
+    r = elevib(
+        "sweep", "k2", "--from", "60", "--to", "90", "--step", "30", "--duration", "4", "--json"
+    )
     assert r.returncode == 0, r.stderr
     pts = json.loads(r.stdout)["points"]
-    assert [p["value"] for p in pts] == [60.0, 90.0]
+    assert [p["value"] for p in pts] == pytest.approx([60.0, 90.0], rel=1e-12)
 
 
 def test_audit_prints_markdown_tables():

@@ -6,10 +6,10 @@ from pathlib import Path
 
 import numpy as np
 
-from derivation.codegen import TARGET, generate
-from derivation.equations import linear_matrices
-from derivation.model import PARAMETERS, h
-from derivation.state_space import state_space
+from elevib.derivation.codegen import TARGET, generate
+from elevib.derivation.equations import linear_matrices
+from elevib.derivation.model import PARAMETERS, h
+from elevib.derivation.state_space import state_space
 
 
 def test_committed_kernels_are_fresh():
@@ -17,7 +17,7 @@ def test_committed_kernels_are_fresh():
 
 
 def test_kernels_match_symbolic_values():
-    from sim import _kernels
+    from elevib.sim import _kernels
 
     rng = np.random.default_rng(3)
     vals = rng.uniform(0.2, 5.0, size=9)
@@ -27,14 +27,16 @@ def test_kernels_match_symbolic_values():
     for got, want in zip(num, linear_matrices().as_dict().values(), strict=True):
         np.testing.assert_allclose(got, np.array(want.subs(subs), dtype=float), rtol=1e-13)
     ss = state_space()
-    for got, want in zip(_kernels.state_space(*vals, height), (ss.A, ss.B, ss.C, ss.D, ss.E),
-                         strict=True):
-        np.testing.assert_allclose(got, np.array(want.subs(subs), dtype=float), rtol=1e-12,
-                                   atol=1e-12)
+    for got, want in zip(
+        _kernels.state_space(*vals, height), (ss.A, ss.B, ss.C, ss.D, ss.E), strict=True
+    ):
+        np.testing.assert_allclose(
+            got, np.array(want.subs(subs), dtype=float), rtol=1e-12, atol=1e-12
+        )
 
 
 def test_kernels_broadcast_over_a_batch():
-    from sim import _kernels
+    from elevib.sim import _kernels
 
     vals = [np.full(5, v) for v in (2340, 6000, 2, 4e5, 1.5e5, 0, 1000, 2.0, 1.5)]
     vals[4] = np.linspace(6e4, 1.5e5, 5)
@@ -45,13 +47,15 @@ def test_kernels_broadcast_over_a_batch():
 
 
 def test_simulating_does_not_import_sympy():
-    code = ("import sys, sim.solver, sim.system, sim._kernels; "
-            "assert 'sympy' not in sys.modules, 'sympy imported'")
+    code = (
+        "import sys, elevib.sim.solver, elevib.sim.system, elevib.sim._kernels; "
+        "assert 'sympy' not in sys.modules, 'sympy imported'"
+    )
     subprocess.run([sys.executable, "-c", code], check=True, cwd=Path(__file__).parents[1])
 
 
 def test_generated_functions_document_argument_order():
-    from sim import _kernels
+    from elevib.sim import _kernels
 
     doc = _kernels.state_space.__doc__
     names = [str(p) for p in PARAMETERS] + ["h"]

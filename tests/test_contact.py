@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy import integrate
 
-from sim import contact as ct
+from elevib.sim import contact as ct
 
 # Paper inputs (Song et al. 2023, Sec. 2.4), converted to SI here, not in sim/.
 R0, R1, DR = 80e-3, 69e-3, 12e-3
@@ -107,7 +107,7 @@ def test_tangent_is_twice_secant_and_derivative(rr):
     fd = (ct.contact_force(rr, dx + h) - ct.contact_force(rr, dx - h)) / (2 * h)
     np.testing.assert_allclose(k.tangent, fd, rtol=1e-6)
     k0 = ct.contact_stiffness(rr, 0.0)
-    assert k0.tangent == 0.0 and k0.secant == 0.0
+    assert k0.tangent == pytest.approx(0.0, abs=1e-9) and k0.secant == pytest.approx(0.0, abs=1e-9)
 
 
 def test_stiffness_at_paper_preload_vs_table1(rr):

@@ -4,15 +4,25 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from derivation.equations import (
+from elevib.derivation.equations import (
     dalembert_equations,
     energies,
     lagrange_equations,
     linear_equations,
     linear_matrices,
 )
-from derivation.model import PARAMETERS, build_model, elongation, q, qd, qdd, to_symbols, u, ud
-from derivation.state_space import state_space
+from elevib.derivation.model import (
+    PARAMETERS,
+    build_model,
+    elongation,
+    q,
+    qd,
+    qdd,
+    to_symbols,
+    u,
+    ud,
+)
+from elevib.derivation.state_space import state_space
 
 NAMES = ("M", "R", "K", "Ku", "Cu")
 
@@ -93,12 +103,18 @@ def test_energy_forms():
 def test_linear_equations_reproduce_hand_written_roller_equation():
     """Roller 1 by hand: m1 x1'' + k1 (x1 - u1) + c1 (x1' - u1') + k2 (x1 - (x - l1 th))
     + c2 (x1' - (x' - l1 th')) = 0."""
-    m1, k1, k2, c1, c2, l1 = (sp.Symbol(n, positive=True) for n in ("m1", "k1", "k2", "c1", "c2",
-                                                                    "l1"))
+    m1, k1, k2, c1, c2, l1 = (
+        sp.Symbol(n, positive=True) for n in ("m1", "k1", "k2", "c1", "c2", "l1")
+    )
     x, th, x1 = q[0], q[1], q[2]
     xd, thd, x1d = qd[0], qd[1], qd[2]
-    hand = (m1 * qdd[2] + k1 * (x1 - u[0]) + c1 * (x1d - ud[0]) + k2 * (x1 - (x - l1 * th))
-            + c2 * (x1d - (xd - l1 * thd)))
+    hand = (
+        m1 * qdd[2]
+        + k1 * (x1 - u[0])
+        + c1 * (x1d - ud[0])
+        + k2 * (x1 - (x - l1 * th))
+        + c2 * (x1d - (xd - l1 * thd))
+    )
     assert sp.expand(linear_equations()[2] - hand) == 0
 
 
@@ -108,8 +124,10 @@ def test_state_space_consistent_with_second_order_form():
     lm = linear_matrices()
     rng = np.random.default_rng(1)
     vals = dict(zip(PARAMETERS, rng.uniform(0.5, 3.0, size=9), strict=True))
-    num = {k: np.array(v.subs(vals), dtype=float) for k, v in
-           {"A": ss.A, "B": ss.B, "G": ss.G, **lm.as_dict()}.items()}
+    num = {
+        k: np.array(v.subs(vals), dtype=float)
+        for k, v in {"A": ss.A, "B": ss.B, "G": ss.G, **lm.as_dict()}.items()
+    }
     Pq, z, uu = rng.normal(size=6), rng.normal(size=6), rng.normal(size=4)
     Xd = num["A"] @ np.r_[Pq, z] + num["B"] @ uu
     Pd = Xd[:6]

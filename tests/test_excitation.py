@@ -1,4 +1,9 @@
-"""Rail excitation: the piecewise-linear signal, the profiles of Eqs. (5)-(8), timing, sides."""
+"""Rail excitation: the piecewise-linear signal, the profiles of Eqs. (5)-(8), timing, sides.
+
+Where these tests compare with ``==``, the value is exact by construction: a piecewise-linear
+signal returns its stored knot values unchanged (held, right-continuous at jumps), a distribution
+copies or negates rows, and zero slopes and jumps are stored zeros.
+"""
 
 from __future__ import annotations
 
@@ -7,7 +12,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from sim.excitation import (
+from elevib.sim.excitation import (
     DEFAULT_PERIODS,
     PiecewiseLinear,
     SampledProfile,
@@ -16,7 +21,7 @@ from sim.excitation import (
     make_profile,
     rail_inputs,
 )
-from sim.params import load_parameters
+from elevib.sim.params import load_parameters
 
 P = load_parameters()
 H = 1e-3
@@ -259,7 +264,8 @@ def test_rail_input_errors(kwargs, match):
 
 def test_amplitude_defaults_to_the_parameter_file():
     u = rail_inputs("stepped", "unilateral", None, P, t_end=3.0, fs=1.0)
-    assert u.right.max() == P.amplitude == 1e-3
+    assert u.right.max() == pytest.approx(P.amplitude, rel=1e-12)
+    assert P.amplitude == pytest.approx(1e-3, rel=1e-12)
 
 
 def test_coinciding_knots_of_top_and_bottom_shoes():

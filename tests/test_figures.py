@@ -12,14 +12,13 @@ import pytest
 from matplotlib import font_manager, get_data_path
 from matplotlib import image as mpimg
 
-from reports import figures as fg
-from reports.compute import run_target
-from sim.params import load_parameters
-from sim.run import Settings
+from elevib.reports import figures as fg
+from elevib.reports.compute import run_target
+from elevib.sim.params import load_parameters
+from elevib.sim.run import Settings
 
 #: The data targets the figures read.
-TARGETS = ("contact", "fig8", "fig9", "fig10", "fig11", "fig12", "fig13", "fig14", "modes",
-           "frf")
+TARGETS = ("contact", "fig8", "fig9", "fig10", "fig11", "fig12", "fig13", "fig14", "modes", "frf")
 #: Short records keep the sweeps quick; the figures only need the files' structure.
 SHORT = Settings(duration=4.0)
 NAMESPACES = {"http://www.w3.org/2000/svg", "http://www.w3.org/1999/xlink"}
@@ -43,8 +42,18 @@ def built(data_dir, tmp_path_factory) -> Path:
 
 
 def test_names_match_cli():
-    assert list(fg.FIGURES) == ["fig6", "fig8", "fig9", "fig10", "fig11", "fig12", "fig13",
-                                "fig14", "modes", "frf"]
+    assert list(fg.FIGURES) == [
+        "fig6",
+        "fig8",
+        "fig9",
+        "fig10",
+        "fig11",
+        "fig12",
+        "fig13",
+        "fig14",
+        "modes",
+        "frf",
+    ]
 
 
 @pytest.mark.parametrize("name", list(fg.FIGURES))
@@ -110,7 +119,8 @@ def test_png_has_no_software_stamp(built):
 
 def test_write_is_atomic_leaves_no_temporaries(built):
     assert sorted(p.name for p in built.iterdir()) == sorted(
-        f"{n}.{ext}" for n in fg.FIGURES for ext in ("png", "svg"))
+        f"{n}.{ext}" for n in fg.FIGURES for ext in ("png", "svg")
+    )
 
 
 def test_bundled_font():

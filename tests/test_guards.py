@@ -9,12 +9,12 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from sim.excitation import rail_inputs
-from sim.params import load_parameters
-from sim.reference import reference_response
-from sim.run import ResolutionWarning, Settings, resolution_check, response
-from sim.solver import simulate, time_grid
-from sim.system import LinearSystem
+from elevib.sim.excitation import rail_inputs
+from elevib.sim.params import load_parameters
+from elevib.sim.reference import reference_response
+from elevib.sim.run import ResolutionWarning, Settings, resolution_check, response
+from elevib.sim.solver import simulate, time_grid
+from elevib.sim.system import LinearSystem
 
 
 def test_coarse_sampling_names_the_mode_and_the_rate():
@@ -51,15 +51,23 @@ positive = st.floats(0.3, 3.0)
 
 
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(scale=st.tuples(*[positive] * 8), excitation=st.sampled_from(["stepped", "pulsed",
-                                                                      "triangular"]))
+@given(
+    scale=st.tuples(*[positive] * 8),
+    excitation=st.sampled_from(["stepped", "pulsed", "triangular"]),
+)
 def test_exact_solver_matches_solve_ivp_for_random_valid_parameters(scale, excitation):
     base = load_parameters()
     empty = base.m_a - base.load_in_m_a
-    p = base.replace(m_a=base.load_in_m_a + empty * scale[0],
-                     J=base.J * scale[1], m1=base.m1 * scale[2],
-                     k1=base.k1 * scale[3], k2=base.k2 * scale[4], c2=base.c2 * scale[5],
-                     l1=base.l1 * scale[6], l2=base.l2 * scale[7])
+    p = base.replace(
+        m_a=base.load_in_m_a + empty * scale[0],
+        J=base.J * scale[1],
+        m1=base.m1 * scale[2],
+        k1=base.k1 * scale[3],
+        k2=base.k2 * scale[4],
+        c2=base.c2 * scale[5],
+        l1=base.l1 * scale[6],
+        l2=base.l2 * scale[7],
+    )
     u = rail_inputs(excitation, "unilateral", 1e-3, p, 3.0, 200.0)
     t = time_grid(3.0, 200.0 * 1.0137)
     sys_ = LinearSystem.from_parameters(p)
@@ -68,6 +76,10 @@ def test_exact_solver_matches_solve_ivp_for_random_valid_parameters(scale, excit
     ref = _reference(sys_, u, t)
     assert np.max(np.abs(got - ref)) < 1e-7 * np.max(np.abs(ref))
     # Bounded: a stable system under a bounded rail stays below its static gain bound.
-    long = simulate(sys_, rail_inputs(excitation, "unilateral", 1e-3, p, 60.0, 50.0),
-                    time_grid(60.0, 50.0), outputs="x")["x"]
+    long = simulate(
+        sys_,
+        rail_inputs(excitation, "unilateral", 1e-3, p, 60.0, 50.0),
+        time_grid(60.0, 50.0),
+        outputs="x",
+    )["x"]
     assert np.all(np.isfinite(long)) and np.max(np.abs(long)) < 1.0

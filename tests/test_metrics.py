@@ -12,7 +12,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
-from sim import metrics as mt
+from elevib.sim import metrics as mt
 
 FS = 1000.0
 
@@ -55,6 +55,8 @@ def test_sine_with_offset_separates_literal_from_iso():
 
 
 # --- hand-made signal with known peaks --------------------------------------------------
+# Peaks are selected from the data and their differences are sums of small integers, and A95 is
+# an order statistic of the data: ``==`` is exact by construction in these tests.
 
 
 HAND = np.array([0.5, 5.0, 1.0, 0.0, -1.0, -4.0, -2.0, 0.0, -3.0, 3.0, 1.0, 0.0, 2.0, -1.0, -0.5])
@@ -307,7 +309,8 @@ def test_ride_metrics_weighted_sine():
     expected = 2 * 0.1 * float(mt.wd_magnitude(1.5))
     for value in (m.peak_to_peak_literal, m.max_peak_to_peak, m.a95):
         assert value == pytest.approx(expected, rel=2e-4)
-    assert m.n_samples == 20000 and m.weighted and m.settle_time == 10.0
+    assert m.n_samples == 20000 and m.weighted  # a count: exact
+    assert m.settle_time == pytest.approx(10.0, rel=1e-12)
 
 
 @pytest.mark.parametrize("weighting", [False, True])
@@ -347,7 +350,7 @@ def test_crossing_interpolation_and_linearity():
     assert mt.crossing_by_linearity(slope, 0.2) == pytest.approx(exact, rel=1e-15)
     # exactly at a sweep point and at the first point
     assert mt.crossing_by_interpolation(vals, amps, vals[2]) == pytest.approx(2.0)
-    assert mt.crossing_by_interpolation(vals, amps, vals[0]) == 1.0
+    assert mt.crossing_by_interpolation(vals, amps, vals[0]) == pytest.approx(1.0, rel=1e-12)
 
 
 def test_crossing_interpolation_nonlinear_first_crossing():

@@ -9,10 +9,16 @@ import scipy.signal
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from sim import _kernels
-from sim.excitation import rail_inputs
-from sim.modal import frequency_response, modes, rail_weights, transfer_matrix, undamped_modes
-from sim.params import load_parameters
+from elevib.sim import _kernels
+from elevib.sim.excitation import rail_inputs
+from elevib.sim.modal import (
+    frequency_response,
+    modes,
+    rail_weights,
+    transfer_matrix,
+    undamped_modes,
+)
+from elevib.sim.params import load_parameters
 
 P = load_parameters()
 OUT = _kernels.OUTPUT_NAMES
@@ -32,7 +38,9 @@ def test_mode_table_of_table1():
     assert f == sorted(f)
     assert f[0] == pytest.approx(2.083, abs=1e-3) and f[1] == pytest.approx(2.478, abs=1e-3)
     for m in ms:
-        assert np.max(m.shape) == 1.0 and np.isclose(m.energy.sum(), 1.0)
+        # exact by construction: _normalize sets the reference entry to 1.0 after scaling
+        assert np.max(m.shape) == 1.0 and np.max(np.abs(m.shape)) == 1.0
+        assert np.isclose(m.energy.sum(), 1.0)
         assert m.f_damped <= m.f_natural
         assert set(m.as_record()) >= {"name", "f_undamped_Hz", "f_damped_Hz", "zeta"}
 
@@ -62,7 +70,7 @@ def test_overdamped_antiphase_mode():
     assert zeta > 1
     for m in modes(q):
         if "antiphase" in m.name:
-            assert m.f_damped == 0.0
+            assert m.f_damped == 0.0  # exact: an overdamped pair has no damped frequency (set 0)
             assert m.f_natural == pytest.approx(wn / (2 * np.pi), rel=1e-9)
             assert m.zeta == pytest.approx(zeta, rel=1e-9)
 

@@ -2,15 +2,25 @@
 
 from __future__ import annotations
 
+import os
 import re
 from pathlib import Path
 
 import pytest
 import sympy as sp
 
-from derivation import paper
+from elevib.derivation import paper
 
-PAPER_TEXT = Path("/work/shared/paper/song-2023-jmst-elevator-horizontal-vibration.txt")
+# The extracted text lies in shared/paper/ beside the repository (ELEVIB_PAPER_TEXT overrides it).
+PAPER_TEXT = Path(
+    os.environ.get(
+        "ELEVIB_PAPER_TEXT",
+        Path(__file__).resolve().parents[2]
+        / "shared"
+        / "paper"
+        / "song-2023-jmst-elevator-horizontal-vibration.txt",
+    )
+)
 
 
 @pytest.fixture(scope="module")

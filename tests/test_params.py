@@ -12,8 +12,8 @@ from importlib import resources
 import numpy as np
 import pytest
 
-from sim import _kernels
-from sim.params import SPECS, ParameterError, Parameters, load_parameters
+from elevib.sim import _kernels
+from elevib.sim.params import SPECS, ParameterError, Parameters, load_parameters
 
 
 @pytest.fixture(scope="module")
@@ -22,17 +22,20 @@ def p() -> Parameters:
 
 
 def test_table1_in_si(p):
-    assert p.m0 == 2340.0  # Table 1 note: m0 = m_a + 4 m_b
-    assert p.k1 == 4e5 and p.k2 == 1.5e5  # 400 and 150 N/mm
-    assert (p.m_a, p.m_b, p.J, p.m1, p.c1, p.c2) == (2300.0, 10.0, 6000.0, 2.0, 0.0, 1000.0)
-    assert (p.l1, p.l2, p.L) == (2.0, 1.5, 3.5)
+    exact = pytest.approx  # conversions to SI are computed: compare to 1e-12 relative
+    assert p.m0 == exact(2340.0, rel=1e-12)  # Table 1 note: m0 = m_a + 4 m_b
+    assert p.k1 == exact(4e5, rel=1e-12) and p.k2 == exact(1.5e5, rel=1e-12)  # 400, 150 N/mm
+    assert (p.m_a, p.m_b, p.J, p.m1, p.c1, p.c2) == exact(
+        (2300.0, 10.0, 6000.0, 2.0, 0.0, 1000.0), rel=1e-12
+    )
+    assert (p.l1, p.l2, p.L) == exact((2.0, 1.5, 3.5), rel=1e-12)
     assert p.t0 == pytest.approx(1.4, abs=1e-15)  # Eq. (4)
-    assert (p.v0, p.delta_l, p.amplitude) == (2.5, 2.5, 1e-3)
+    assert (p.v0, p.delta_l, p.amplitude) == exact((2.5, 2.5, 1e-3), rel=1e-12)
     assert p.r0 == pytest.approx(0.080) and p.r1 == pytest.approx(0.069)
     assert p.delta_r == pytest.approx(0.012)
-    assert p.E1 == 2e7 and p.E2 == 2.06e11 and (p.nu1, p.nu2) == (0.47, 0.32)
+    assert (p.E1, p.E2, p.nu1, p.nu2) == pytest.approx((2e7, 2.06e11, 0.47, 0.32), rel=1e-12)
     assert p.Ix == pytest.approx(1.08e-6) and p.Iy == pytest.approx(7.51e-6)
-    assert p.m_a - p.load_in_m_a == 1300.0  # Sec. 2: cabin and frame
+    assert p.m_a - p.load_in_m_a == pytest.approx(1300.0, rel=1e-12)  # Sec. 2: cabin and frame
 
 
 def test_kernel_args_follow_parameter_names(p):
@@ -50,7 +53,10 @@ def test_kernel_args_follow_parameter_names(p):
         "l2": 1.5,
     }
     M, _, K, Ku, _ = _kernels.linear_matrices(*args)
-    assert M[0, 0] == 2340.0 and K[0, 0] == 4 * 1.5e5 and Ku[2, 0] == 4e5
+    assert M[0, 0] == pytest.approx(2340.0, rel=1e-12)
+    assert K[0, 0] == pytest.approx(4 * 1.5e5, rel=1e-12) and Ku[2, 0] == pytest.approx(
+        4e5, rel=1e-12
+    )
 
 
 def test_rail_deflection_of_eq15_in_si(p):
@@ -82,7 +88,7 @@ def test_override_file_changes_one_key(p, tmp_path):
     f = tmp_path / "user.toml"
     f.write_text("[shoe]\nk2 = 100  # N/mm\n")
     q = load_parameters(f)
-    assert q.k2 == 1e5
+    assert q.k2 == pytest.approx(1e5, rel=1e-12)
     assert q == dataclasses.replace(p, k2=1e5)
 
 
@@ -170,8 +176,8 @@ def test_bad_override_names_source():
 
 
 def test_replace_validates(p):
-    assert p.replace(k2=8e4).k2 == 8e4
-    assert p.replace(k2=8e4) is not p and p.k2 == 1.5e5
+    assert p.replace(k2=8e4).k2 == 8e4  # exact: replace stores the value it is given
+    assert p.replace(k2=8e4) is not p and p.k2 == pytest.approx(1.5e5, rel=1e-12)
     with pytest.raises(ParameterError, match=r"Parameters.k2: shoe.k2 = -1 N/m: must be > 0"):
         p.replace(k2=-1.0)
     with pytest.raises(ParameterError, match="must be a number"):
@@ -223,8 +229,9 @@ def test_every_spec_has_a_unit_and_a_source():
 
 def test_simulation_modules_do_not_import_sympy():
     code = (
-        "import sys, sim.params, sim.excitation, sim.modal; "
-        "bad = [m for m in ('sympy', 'derivation', 'pandas', 'matplotlib') if m in sys.modules]; "
+        "import sys, elevib.sim.params, elevib.sim.excitation, elevib.sim.modal; "
+        "bad = [m for m in ('sympy', 'elevib.derivation', 'pandas', 'matplotlib')"
+        " if m in sys.modules]; "
         "print(bad); sys.exit(1 if bad else 0)"
     )
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)

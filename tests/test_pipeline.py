@@ -46,13 +46,28 @@ def test_every_figure_exists_and_parses(built):
 
 
 def test_results_json_validates(built):
-    from derivation.paper import CLAIMS
-    from reports.results import VERDICTS
+    from elevib.derivation.paper import CLAIMS
+    from elevib.reports.results import VERDICTS
 
     r = json.loads((built[0] / "results.json").read_text())
-    for key in ("meta", "table1", "contact", "fig8", "fig10", "fig14", "modes", "frf",
-                "hypotheses", "printed", "derivation", "audit", "headline", "claims",
-                "best_hypothesis", "figures"):
+    for key in (
+        "meta",
+        "table1",
+        "contact",
+        "fig8",
+        "fig10",
+        "fig14",
+        "modes",
+        "frf",
+        "hypotheses",
+        "printed",
+        "derivation",
+        "audit",
+        "headline",
+        "claims",
+        "best_hypothesis",
+        "figures",
+    ):
         assert key in r, key
     assert {row["claim_id"] for row in r["headline"]} == {c.id for c in CLAIMS}
     for row in r["headline"]:
@@ -63,7 +78,7 @@ def test_results_json_validates(built):
 
 
 def test_headline_table_has_a_row_for_every_claim(built):
-    from derivation.paper import CLAIMS
+    from elevib.derivation.paper import CLAIMS
 
     r = json.loads((built[0] / "results.json").read_text())
     md = (built[0] / "report.md").read_text()
@@ -74,7 +89,7 @@ def test_headline_table_has_a_row_for_every_claim(built):
 
 
 def test_html_references_nothing_outside_its_folder(built):
-    from reports.check_html import static_check
+    from elevib.reports.check_html import static_check
 
     out = built[0]
     html = (out / "report.html").read_text()
@@ -88,16 +103,22 @@ def test_html_references_nothing_outside_its_folder(built):
 
 def test_same_inputs_same_bytes(built):
     a, b = built
-    for rel in ["report.md", "report.html", "results.json",
-                *[f"figures/{f}.svg" for f in FIGURES], *[f"figures/{f}.png" for f in FIGURES],
-                *[p.relative_to(a).as_posix() for p in sorted((a / "data").iterdir())]]:
+    for rel in [
+        "report.md",
+        "report.html",
+        "results.json",
+        *[f"figures/{f}.svg" for f in FIGURES],
+        *[f"figures/{f}.png" for f in FIGURES],
+        *[p.relative_to(a).as_posix() for p in sorted((a / "data").iterdir())],
+    ]:
         assert (a / rel).read_bytes() == (b / rel).read_bytes(), rel
 
 
 def test_rerun_does_nothing(built):
     out = built[0]
-    r = subprocess.run(["make", "-n", "report", f"OUT={out}"], cwd=ROOT, capture_output=True,
-                       text=True, timeout=60)
+    r = subprocess.run(
+        ["make", "-n", "report", f"OUT={out}"], cwd=ROOT, capture_output=True, text=True, timeout=60
+    )
     lines = [ln for ln in r.stdout.splitlines() if "python" in ln]
     assert lines == [], lines
 
@@ -111,7 +132,7 @@ def test_an_edited_parameter_changes_the_report(built, tmp_path):
     b = json.loads((out / "results.json").read_text())
     assert a["fig10"]["per_mm"] != b["fig10"]["per_mm"]
     rows = {r["key"]: r["value"] for r in b["table1"]["rows"]}
-    assert rows["k2"] == 120.0
+    assert rows["k2"] == pytest.approx(120.0, rel=1e-12)
     assert (out / "report.md").read_text() != (built[0] / "report.md").read_text()
     assert "120" in (out / "report.md").read_text()
 
@@ -121,8 +142,13 @@ def test_a_failed_build_leaves_the_previous_report_intact(built, tmp_path):
     before = {p: p.read_bytes() for p in out.rglob("*") if p.is_file()}
     bad = tmp_path / "bad.toml"
     bad.write_text("[shoe]\nk2 = -150.0\n")
-    r = subprocess.run(["make", "-s", "report", f"OUT={out}", f"PARAMS={bad}"], cwd=ROOT,
-                       capture_output=True, text=True, timeout=300)
+    r = subprocess.run(
+        ["make", "-s", "report", f"OUT={out}", f"PARAMS={bad}"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert r.returncode != 0
     assert "shoe.k2 = -150 N/mm: must be > 0" in r.stderr and "Traceback" not in r.stderr
     after = {p: p.read_bytes() for p in out.rglob("*") if p.is_file()}
@@ -130,7 +156,7 @@ def test_a_failed_build_leaves_the_previous_report_intact(built, tmp_path):
 
 
 def test_browser_renders_the_report(built):
-    from reports.check_html import check, find_chromium, screenshot
+    from elevib.reports.check_html import check, find_chromium, screenshot
 
     chromium = find_chromium()
     if chromium is None:

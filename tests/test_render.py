@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from reports import render as rd
+from elevib.reports import render as rd
 
 ROOT = Path(__file__).resolve().parent.parent
 MATHML_NS = "http://www.w3.org/1998/Math/MathML"
@@ -59,15 +59,15 @@ def _run(*args: str) -> None:
 @pytest.fixture(scope="module")
 def built(tmp_path_factory) -> Path:
     """A report folder built from scratch: data, results.json, report.md, report.html."""
-    from derivation.audit import write_tables
-    from reports.results import DATA
+    from elevib.derivation.audit import write_tables
+    from elevib.reports.results import DATA
 
     out = tmp_path_factory.mktemp("report")
     write_tables(out / "tables")
-    _run("reports.derivation_doc", "--out", str(out))
-    _run("reports.compute", *DATA, "--out", str(out))
-    _run("reports.results", "--out", str(out), "--audit", str(out / "tables"))
-    _run("reports.render", "--results", str(out / "results.json"), "--out", str(out))
+    _run("elevib.reports.derivation_doc", "--out", str(out))
+    _run("elevib.reports.compute", *DATA, "--out", str(out))
+    _run("elevib.reports.results", "--out", str(out), "--audit", str(out / "tables"))
+    _run("elevib.reports.render", "--results", str(out / "results.json"), "--out", str(out))
     return out
 
 

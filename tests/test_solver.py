@@ -9,12 +9,12 @@ from hypothesis import strategies as st
 from scipy.integrate import simpson, solve_ivp
 from scipy.signal import lsim
 
-from sim import _kernels
-from sim.excitation import PiecewiseLinear, rail_inputs
-from sim.params import load_parameters
-from sim.run import EXCITATIONS, Settings, peak_to_peak, response
-from sim.solver import foh_matrices, sample_input, simulate, time_grid
-from sim.system import LinearSystem
+from elevib.sim import _kernels
+from elevib.sim.excitation import PiecewiseLinear, rail_inputs
+from elevib.sim.params import load_parameters
+from elevib.sim.run import EXCITATIONS, Settings, peak_to_peak, response
+from elevib.sim.solver import foh_matrices, sample_input, simulate, time_grid
+from elevib.sim.system import LinearSystem
 
 DISTRIBUTIONS = ("parallel", "symmetrical", "unilateral")
 
@@ -24,8 +24,9 @@ def params():
     return load_parameters()
 
 
-def second_order_reference(params, u: PiecewiseLinear, t: np.ndarray, outputs=("x", "theta",
-                           "x1", "x_ddot")) -> np.ndarray:
+def second_order_reference(
+    params, u: PiecewiseLinear, t: np.ndarray, outputs=("x", "theta", "x1", "x_ddot")
+) -> np.ndarray:
     """Integrate M P'' + R P' + K P = Ku u + Cu u' with DOP853 between the input's knots.
 
     Independent of the state-space transformation: at a jump of u the roller velocities jump by
@@ -59,8 +60,16 @@ def second_order_reference(params, u: PiecewiseLinear, t: np.ndarray, outputs=("
             return np.concatenate((X[n:], accel(X[:n], X[n:], uu, slope)))
 
         sel = np.flatnonzero((t >= a - 1e-12) & (t < b - 1e-12))
-        sol = solve_ivp(rhs, (a, b), state, method="DOP853", rtol=1e-12, atol=1e-16,
-                        t_eval=t[sel] if sel.size else None, dense_output=False)
+        sol = solve_ivp(
+            rhs,
+            (a, b),
+            state,
+            method="DOP853",
+            rtol=1e-12,
+            atol=1e-16,
+            t_eval=t[sel] if sel.size else None,
+            dense_output=False,
+        )
         if sel.size:
             for i, k in enumerate(sel):
                 uu = Rt[:, j] + slope * (t[k] - a)
@@ -190,8 +199,7 @@ def test_parallel_is_twice_unilateral(params, excitation):
 
 
 @settings(max_examples=20, deadline=None)
-@given(h1=st.floats(0.1, 5.0), h2=st.floats(0.1, 5.0),
-       excitation=st.sampled_from(EXCITATIONS))
+@given(h1=st.floats(0.1, 5.0), h2=st.floats(0.1, 5.0), excitation=st.sampled_from(EXCITATIONS))
 def test_response_is_linear_in_amplitude(h1, h2, excitation):
     p = load_parameters()
     s = Settings(duration=4.0, fs=250.0)
@@ -209,8 +217,9 @@ def test_superposition_of_two_rails(shift):
     ua = rail_inputs("stepped", "unilateral", 1e-3, p, 4.0, 200.0)
     ub = rail_inputs("triangular", "parallel", 1e-3, p.replace(v0=shift), 4.0, 200.0)
     knots = np.union1d(ua.t, ub.t)
-    both = PiecewiseLinear(knots, left_limits(ua, knots) + left_limits(ub, knots),
-                           ua(knots) + ub(knots))
+    both = PiecewiseLinear(
+        knots, left_limits(ua, knots) + left_limits(ub, knots), ua(knots) + ub(knots)
+    )
     sys_ = LinearSystem.from_parameters(p)
     ya = simulate(sys_, ua, t, outputs="x")["x"]
     yb = simulate(sys_, ub, t, outputs="x")["x"]
@@ -224,8 +233,24 @@ def test_energy_balance_with_roller_damping(params):
     fs, duration = 4000.0 * 1.0137, 6.0
     u = rail_inputs("triangular", "unilateral", 2e-3, p, duration, fs)
     t = time_grid(duration, fs)
-    names = ("x", "theta", "x1", "x2", "x3", "x4", "x_dot", "theta_dot", "x1_dot", "x2_dot",
-             "x3_dot", "x4_dot", "F1", "F2", "F3", "F4")
+    names = (
+        "x",
+        "theta",
+        "x1",
+        "x2",
+        "x3",
+        "x4",
+        "x_dot",
+        "theta_dot",
+        "x1_dot",
+        "x2_dot",
+        "x3_dot",
+        "x4_dot",
+        "F1",
+        "F2",
+        "F3",
+        "F4",
+    )
     r = simulate(LinearSystem.from_parameters(p), u, t, outputs=names)
     P, Pd, F = r.y[:6], r.y[6:12], r.y[12:]
     M, R, K, Ku, _ = _kernels.linear_matrices(*p.kernel_args())
@@ -236,8 +261,12 @@ def test_energy_balance_with_roller_damping(params):
     V2 = 0.5 * np.einsum("in,ij,jn->n", P, K, P) - np.einsum("in,ij,jn->n", P, Ku, uu)
     V = V2 + 0.5 * p.k1 * np.sum(uu**2, axis=0)
     power_in = np.sum(F * ud, axis=0)
-    dissipated = np.einsum("in,ij,jn->n", Pd, R, Pd) - 2 * p.c1 * np.sum(Pd[2:] * ud, axis=0) \
+    dissipated = (
+        np.einsum("in,ij,jn->n", Pd, R, Pd)
+        - 2 * p.c1 * np.sum(Pd[2:] * ud, axis=0)
         + p.c1 * np.sum(ud**2, axis=0)
+    )
+
     # Simpson's rule; no sample sits on a kink of u (fs below), where the integrand's one-sided
     # values would cost O(h); the roller modes (2 ms) make the trapezoidal rule's error ~1e-3.
     def integral(f):
@@ -273,21 +302,29 @@ def test_periodic_initial_state_removes_the_transient(params):
     r = response(params, "sinusoidal", "unilateral", 1e-3, s, outputs="x")
     period = 2 * params.delta_l / params.v0
     n = int(round(period * s.fs))
-    np.testing.assert_allclose(r["x"][n:2 * n], r["x"][:n], rtol=1e-7, atol=1e-12)
+    np.testing.assert_allclose(r["x"][n : 2 * n], r["x"][:n], rtol=1e-7, atol=1e-12)
 
 
 def test_peak_to_peak_literal_is_max_minus_min(params):
     s = Settings(duration=6.0)
     a = response(params, "stepped", "unilateral", 1e-3, s)["a_h"]
     assert peak_to_peak(params, "stepped", "unilateral", 1e-3, s) == pytest.approx(
-        a.max() - a.min(), rel=1e-10)
+        a.max() - a.min(), rel=1e-10
+    )
 
 
-@pytest.mark.parametrize(("kwargs", "match"), [
-    ({"fs": 0}, "fs"), ({"duration": -1}, "duration"), ({"metric": "rms"}, "metric"),
-    ({"initial_state": "warm"}, "initial_state"), ({"lead": "left"}, "lead"),
-    ({"skip": 50.0}, "skip"), ({"duration": 1e6, "fs": 1e5}, "samples"),
-])
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"fs": 0}, "fs"),
+        ({"duration": -1}, "duration"),
+        ({"metric": "rms"}, "metric"),
+        ({"initial_state": "warm"}, "initial_state"),
+        ({"lead": "left"}, "lead"),
+        ({"skip": 50.0}, "skip"),
+        ({"duration": 1e6, "fs": 1e5}, "samples"),
+    ],
+)
 def test_bad_settings(kwargs, match):
     with pytest.raises(ValueError, match=match):
         Settings(**kwargs)

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from sim.params import load_parameters
-from sim.run import Settings, peak_to_peak
-from sim.sweep import VARIABLES, sweep, sweep_array
+from elevib.sim.params import load_parameters
+from elevib.sim.run import Settings, peak_to_peak
+from elevib.sim.sweep import VARIABLES, sweep, sweep_array
 
 S = Settings(duration=6.0, fs=500.0)
 
@@ -15,13 +15,16 @@ def p():
     return load_parameters()
 
 
-@pytest.mark.parametrize(("variable", "values", "apply"), [
-    ("amplitude", [0.5, 2.0], lambda p, v: (p, v * 1e-3)),
-    ("k2", [60.0, 120.0], lambda p, v: (p.replace(k2=v * 1e3), 1e-3)),
-    ("load", [0.0, 1500.0], lambda p, v: (p.with_load(v), 1e-3)),
-    ("velocity", [3.0, 4.5], lambda p, v: (p.replace(v0=v), 1e-3)),
-    ("spacing", [3.3, 4.7], lambda p, v: (p.with_spacing(v), 1e-3)),
-])
+@pytest.mark.parametrize(
+    ("variable", "values", "apply"),
+    [
+        ("amplitude", [0.5, 2.0], lambda p, v: (p, v * 1e-3)),
+        ("k2", [60.0, 120.0], lambda p, v: (p.replace(k2=v * 1e3), 1e-3)),
+        ("load", [0.0, 1500.0], lambda p, v: (p.with_load(v), 1e-3)),
+        ("velocity", [3.0, 4.5], lambda p, v: (p.replace(v0=v), 1e-3)),
+        ("spacing", [3.3, 4.7], lambda p, v: (p.with_spacing(v), 1e-3)),
+    ],
+)
 @pytest.mark.parametrize("excitation", ["sinusoidal", "pulsed"])
 @pytest.mark.parametrize("initial_state", ["rest", "periodic"])
 def test_sweep_equals_single_cases(p, variable, values, apply, excitation, initial_state):
@@ -36,7 +39,7 @@ def test_sweep_streams_and_reports_progress(p):
     seen = []
     it = sweep("k2", [60, 90, 120], params=p, settings=S, progress=seen.append)
     first = next(it)
-    assert first.value == 60 and seen == [1]
+    assert first.value == pytest.approx(60.0, rel=1e-12) and seen == [1]
     rest = list(it)
     assert [pt.value for pt in rest] == [90, 120] and seen == [1, 2, 3]
 

@@ -1,0 +1,108 @@
+"""The whole report in one process, for an installed ``elevib`` without the repository's Makefile.
+
+``elevib report --out DIR [--params FILE]`` runs the same steps as ``make report`` (the Makefile
+stays the incremental pipeline of the repository): the audit tables, every data target of
+:mod:`elevib.reports.compute`, the derivation document, ``results.json``, the figures and both
+renderings.  Everything is built in a temporary sibling folder of ``DIR`` and moved into place only
+when every step has succeeded, so a failed build leaves a previous report intact.
+
+Examples
+--------
+>>> from elevib.reports.pipeline import STEPS
+>>> STEPS[0], STEPS[-1]
+('audit', 'render')
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
+
+STEPS = ("audit", "data", "derivation", "results", "figures", "render")
+
+
+def build_report(
+    out: str | os.PathLike[str],
+    params_file: str | os.PathLike[str] | None = None,
+    progress: Callable[[str], None] | None = None,
+) -> Path:
+    """Build the report of ``params_file`` (Table 1 when ``None``) into the folder ``out``.
+
+    Parameters
+    ----------
+    out : path
+        Destination folder; it receives ``report.html``, ``report.md``, ``results.json``,
+        ``figures/``, ``data/`` and ``tables/`` (the audit CSVs).  An existing folder is replaced
+        only after the new report is complete.
+    params_file : path, optional
+        A parameter file in the layout of ``sim/data/table1.toml``.
+    progress : callable, optional
+        Called with the name of each step (one of :data:`STEPS`) before it runs.
+
+    Returns
+    -------
+    Path
+        The path of ``report.html``.
+    """
+    from elevib.derivation.audit import write_tables
+    from elevib.reports import compute, derivation_doc, figures, render, results
+    from elevib.reports.io import write_text
+    from elevib.sim import _alloc
+    from elevib.sim.params import load_parameters
+    from elevib.sim.run import Settings
+
+    say = progress or (lambda step: None)
+    dest = Path(out).resolve()
+    params_path = str(Path(params_file).resolve()) if params_file is not None else None
+    params = load_parameters(params_path)  # a bad file stops here, before anything is written
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    work = Path(tempfile.mkdtemp(prefix=f".{dest.name}.", dir=dest.parent))
+    try:
+        _alloc.tune()
+        say("audit")
+        write_tables(work / "tables")
+        say("data")
+        for name in compute.TARGETS:
+            compute.run_target(name, params, Settings(), work)
+        say("derivation")
+        derivation_doc.write(work)
+        say("results")
+        results.build(work, params_path, work / "tables")
+        say("figures")
+        data = work / "data"
+        for name, draw in figures.FIGURES.items():
+            figures.write_figure(draw(data), work / "figures" / name)
+        say("render")
+        for name, text in render.render(render.load_results(work / "results.json")).items():
+            write_text(work / name, text)
+        os.chmod(work, 0o777 & ~_umask())
+        _swap_in(work, dest)
+    except BaseException:
+        shutil.rmtree(work, ignore_errors=True)
+        raise
+    return dest / "report.html"
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def _swap_in(work: Path, dest: Path) -> None:
+    """Move the finished folder ``work`` to ``dest``, replacing an old report there."""
+    if dest.is_symlink() or (dest.exists() and not dest.is_dir()):
+        raise ValueError(f"--out {dest}: exists and is not a folder; refusing to replace it")
+    old = None
+    if dest.exists():
+        old = dest.with_name(f".{dest.name}.old-{os.getpid()}")
+        os.replace(dest, old)
+    os.replace(work, dest)
+    if old is not None:
+        shutil.rmtree(old, ignore_errors=True)
+
+
+__all__ = ["STEPS", "build_report"]
