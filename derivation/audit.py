@@ -54,6 +54,7 @@ import sympy as sp
 from sympy.core.function import AppliedUndef
 
 from elevib.derivation import paper as _paper
+from elevib.derivation import verdicts
 from elevib.derivation.equations import LinearModel, linear_equations, linear_matrices
 from elevib.derivation.model import COORDINATE_NAMES, PARAMETERS, q, qd, qdd, u, ud
 
@@ -77,14 +78,17 @@ EQUATION_VERDICTS: tuple[str, ...] = (
     "missing in text",
 )
 
-#: Verdicts of :func:`claims_audit`.
+#: Verdicts of :func:`claims_audit`: those of the one rule set, :mod:`elevib.derivation.verdicts`.
 CLAIM_VERDICTS: tuple[str, ...] = (
-    "agrees",  # our recomputation reproduces the printed value (within its printed precision)
+    "agrees",  # our recomputation reproduces the printed value (within 5 %, 10 % for "about")
+    "close",  # within 15 %
     "differs",  # our recomputation from the paper's own inputs gives another value
+    "consistent",  # two statements of the paper agree with each other
     "inconsistent",  # two statements of the paper contradict each other
     "not determined",  # the paper's own inputs do not determine it (needs a simulation, data, ...)
     "computed",  # the paper prints a formula but no number; ours is given for reference
 )
+assert set(CLAIM_VERDICTS) <= set(verdicts.VERDICTS)
 
 #: Columns of :func:`equation_audit`.
 EQUATION_COLUMNS: dict[str, str] = {
@@ -118,7 +122,7 @@ CLAIM_COLUMNS: dict[str, str] = {
 }
 
 #: Relative tolerance for a value the paper calls "about".
-ABOUT = 0.10
+ABOUT = verdicts.ABOUT
 
 #: The plain-symbol basis of an equation, in the order P'', P', P, u, u'.
 BASIS: tuple[sp.Symbol, ...] = (*qdd, *qd, *q, *u, *ud)
@@ -1764,7 +1768,7 @@ def claims_audit(transcription: _paper.Transcription | None = None) -> pd.DataFr
         pre.si,
         F_lim,
         "N",
-        "agrees" if abs(F_lim - pre.si) <= ABOUT * pre.si else "differs",
+        verdicts.numeric(pre.si, F_lim, about=True).verdict,
         f"Delta_x = 0.1 (r0 - r1) = {dx_lim * 1e3:.3g} mm, sigma_max = E1 * 0.1 = "
         f"{cn[_c('E_1')] * eps_max / 1e6:.3g} MPa, F_r = {F_lim:.4g} N, within "
         f"{ABOUT:.0%} of 'about 500 N'",
@@ -1795,7 +1799,7 @@ def claims_audit(transcription: _paper.Transcription | None = None) -> pd.DataFr
         m_hertz,
         m_geo,
         "m",
-        "agrees" if abs(m_hertz / m_geo - 1) <= ABOUT else "differs",
+        verdicts.numeric(m_hertz, m_geo).verdict,
         f"at F_r = {F_lim:.4g} N Eq. (11) gives m = {m_hertz * 1e3:.4g} mm; Eq. (13)'s range of "
         f"beta implies the chord half-width r0 sin(acos(1 - Delta_x/r0)) = {m_geo * 1e3:.4g} mm "
         f"at Delta_x = {dx_lim * 1e3:.3g} mm ('paper' is the Hertz value)",
@@ -1811,7 +1815,7 @@ def claims_audit(transcription: _paper.Transcription | None = None) -> pd.DataFr
         k1.si,
         k_tan,
         "N/m",
-        "agrees" if abs(k_tan / k1.si - 1) <= ABOUT else "differs",
+        verdicts.numeric(k1.si, k_tan).verdict,
         f"the linearized (tangent) contact stiffness is 2 F_r/Delta_x = {k_tan / 1e3:.4g} N/mm; "
         "the paper does not say how k1 was obtained",
     )
@@ -1823,9 +1827,9 @@ def claims_audit(transcription: _paper.Transcription | None = None) -> pd.DataFr
         k1.si,
         k_sec,
         "N/m",
-        "agrees" if abs(k_sec / k1.si - 1) <= ABOUT else "differs",
-        f"the secant stiffness F_r/Delta_x = {k_sec / 1e3:.4g} N/mm is within "
-        f"{abs(k1.si / k_sec - 1):.0%} of Table 1's k1",
+        verdicts.numeric(k1.si, k_sec).verdict,
+        f"the secant stiffness F_r/Delta_x = {k_sec / 1e3:.4g} N/mm is "
+        f"{abs(k_sec / k1.si - 1):.1%} above Table 1's k1",
     )
 
     # ---- Eq. (15): deflections -----------------------------------------------------------------
@@ -2016,14 +2020,14 @@ def claims_audit(transcription: _paper.Transcription | None = None) -> pd.DataFr
     }
     worst = min(lims, key=lims.get)
     c.add(
-        "S32-stepped-worst",
+        "S32-stepped-worst-printed",
         "Sec. 3.2",
-        "excitation with the smallest limit amplitude",
+        "excitation with the smallest printed limit amplitude",
         tr.claim("S32-stepped-worst").quote,
         math.nan,
         math.nan,
         "",
-        "agrees" if worst == "stepped" else "inconsistent",
+        verdicts.consistency(worst == "stepped").verdict,
         "smallest of " + ", ".join(f"{k} {v * 1e3:g} mm" for k, v in lims.items()) + f": {worst}",
         claim="S32-stepped-worst",
     )
@@ -2038,7 +2042,7 @@ def claims_audit(transcription: _paper.Transcription | None = None) -> pd.DataFr
         math.nan,
         math.nan,
         "m",
-        "agrees" if inside else "inconsistent",
+        verdicts.consistency(inside).verdict,
         f"all four limit amplitudes lie in [{lo * 1e3:g}, {hi * 1e3:g}] mm, so Fig. 10 can show "
         "where each line crosses 0.2 m/s²"
         if inside
@@ -2056,7 +2060,7 @@ def claims_audit(transcription: _paper.Transcription | None = None) -> pd.DataFr
         c3.value("a_pp").si,
         per_mm * c3.value("H").si * 1e3,
         "m/s²",
-        "agrees" if per_mm * c3.value("H").si * 1e3 < c3.value("a_pp").si else "inconsistent",
+        verdicts.consistency(per_mm * c3.value("H").si * 1e3 < c3.value("a_pp").si).verdict,
         f"linear in H, Sec. 3.2's printed limit {lims['stepped'] * 1e3:g} mm at v0 = {v0:g} m/s "
         f"means {per_mm * 1e-3 * 1e3:.3g}"
         f" m/s² per mm: below the 0.20 m/s² Sec. 3.3 reaches at 3.75 m/s with 1 mm, as the "

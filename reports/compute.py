@@ -20,6 +20,8 @@ import numpy as np
 
 from elevib.reports.io import write_csv, write_json
 from elevib.sim import contact as ct
+from elevib.sim import curves
+from elevib.sim.estimates import estimates
 from elevib.sim.excitation import DEFAULT_PERIODS
 from elevib.sim.metrics import crossing_by_interpolation
 from elevib.sim.params import SPECS, Parameters, load_parameters
@@ -43,24 +45,21 @@ def roller_rail(p: Parameters) -> ct.RollerRail:
     )
 
 
-def trend(values: np.ndarray, rtol: float = 1e-3) -> str:
-    """ "increasing", "decreasing" or "non-monotonic" (steps smaller than ``rtol`` of the range
-    are ignored)."""
-    d = np.diff(values)
-    tol = rtol * (np.max(values) - np.min(values) + 1e-300)
-    if np.all(d >= -tol):
-        return "increasing"
-    if np.all(d <= tol):
-        return "decreasing"
-    return "non-monotonic"
+def describe_curve(x: np.ndarray, y: np.ndarray) -> dict:
+    """What a sweep says, by the rules of :mod:`elevib.sim.curves` (one noise floor).
 
-
-def local_extrema(x: np.ndarray, y: np.ndarray) -> dict[str, list[float]]:
-    """Positions of interior local maxima and minima of a sampled curve."""
-    i = np.arange(1, y.size - 1)
-    mx = i[(y[i] > y[i - 1]) & (y[i] >= y[i + 1])]
-    mn = i[(y[i] < y[i - 1]) & (y[i] <= y[i + 1])]
-    return {"maxima": x[mx].tolist(), "minima": x[mn].tolist()}
+    Keys: ``trend``, ``extrema`` (prominent interior ``maxima`` and ``minima``), ``maximum`` and
+    ``minimum`` (:func:`~elevib.sim.curves.optimum`: position, value, edge and single-sample
+    flags), ``coverage`` (share of the swept range over which each trend holds), ``noise``.
+    """
+    return {
+        "trend": curves.trend(y),
+        "extrema": curves.extrema(x, y),
+        "maximum": curves.optimum(x, y, "max"),
+        "minimum": curves.optimum(x, y, "min"),
+        "coverage": {t: curves.trend_coverage(x, y, t) for t in ("increasing", "decreasing")},
+        "noise": curves.NOISE,
+    }
 
 
 def compute_table1(p: Parameters, s: Settings) -> dict:
@@ -144,6 +143,9 @@ def compute_fig8(p: Parameters, s: Settings, series: dict) -> dict:
         "H_mm": H_REF * 1e3,
         "max_abs_symmetrical": float(np.max(np.abs(ys["symmetrical"]))),
         "max_abs_unilateral": float(np.max(np.abs(ys["unilateral"]))),
+        "symmetrical_over_unilateral": float(
+            np.max(np.abs(ys["symmetrical"])) / np.max(np.abs(ys["unilateral"]))
+        ),
     }
 
 
@@ -235,10 +237,9 @@ def compute_fig11(p: Parameters, s: Settings) -> dict:
         "frequency_hz": VELOCITIES / period,
         "frequency_text_hz": VELOCITIES / p.delta_l,
         "period_m": period,
-        "trend": trend(v),
         "crossing_velocity": _crossing(v, VELOCITIES),
         "above_at_start": bool(v[0] >= LIMIT),
-        "extrema": local_extrema(VELOCITIES, v),
+        **describe_curve(VELOCITIES, v),
     }
 
 
@@ -260,9 +261,8 @@ def compute_fig12(p: Parameters, s: Settings) -> dict:
         "load_kg": loads,
         "m0_kg": m0,
         "pp": v,
-        "trend": trend(v),
         "argmax_load": float(loads[np.argmax(v)]),
-        "extrema": local_extrema(loads, v),
+        **describe_curve(loads, v),
     }
 
 
@@ -289,8 +289,7 @@ def compute_fig13(p: Parameters, s: Settings) -> dict:
         "period_m": period,
         "argmax_m": float(SPACINGS[np.argmax(v)]),
         "argmin_m": float(SPACINGS[np.argmin(v)]),
-        "extrema": local_extrema(SPACINGS, v),
-        "trend": trend(v),
+        **describe_curve(SPACINGS, v),
     }
 
 
@@ -299,7 +298,7 @@ def compute_fig14(p: Parameters, s: Settings) -> dict:
 
     Keys: ``k2_N_per_mm``, ``pp`` {model: [...]}, ``trend`` {model: ...}, ``extrema`` {model}.
     """
-    pp, tr, ex_ = {}, {}, {}
+    pp, tr, ex_, curve = {}, {}, {}, {}
     for ex in EXCITATIONS:
         v = sweep_array(
             "k2",
@@ -310,12 +309,14 @@ def compute_fig14(p: Parameters, s: Settings) -> dict:
             params=p,
             settings=s,
         )
-        pp[ex], tr[ex], ex_[ex] = v, trend(v), local_extrema(K2_VALUES, v)
+        curve[ex] = describe_curve(K2_VALUES, v)
+        pp[ex], tr[ex], ex_[ex] = v, curve[ex]["trend"], curve[ex]["extrema"]
     return {
         "k2_N_per_mm": K2_VALUES,
         "pp": pp,
         "trend": tr,
         "extrema": ex_,
+        "curve": curve,
         "distribution": DISTRIBUTION,
         "H_mm": H_REF * 1e3,
         "v0": p.v0,
@@ -332,6 +333,7 @@ def compute_modes(p: Parameters, s: Settings) -> dict:
         rows.append(
             {
                 "index": m.index,
+                "number": m.index + 1,
                 "name": m.name,
                 "f_undamped": m.f_undamped,
                 "f_damped": m.f_damped,
@@ -341,11 +343,26 @@ def compute_modes(p: Parameters, s: Settings) -> dict:
                 "node_height": m.node_height,
             }
         )
+    # cabin modes have a node (a height that stays still); roller modes have none (NaN)
+    cabin = [row for row in rows if np.isfinite(row["node_height"] or np.nan)]
+    rollers = [row for row in rows if row not in cabin]
+    est = estimates(p, cabin_zeta=cabin[0]["zeta"] if cabin else None, fs=s.fs)
+    if cabin and rollers:
+        est["rollers_over_cabin"] = min(r["f_undamped"] for r in rollers) / cabin[0]["f_undamped"]
     return {
         "modes": rows,
         "coordinates": ["x", "theta", "x1", "x2", "x3", "x4"],
         "l1": p.l1,
         "l2": p.l2,
+        "estimates": est,
+        "cabin": [row["index"] for row in cabin],
+        "rollers": [row["index"] for row in rollers],
+        "roller_range_hz": [
+            min(r["f_undamped"] for r in rollers),
+            max(r["f_undamped"] for r in rollers),
+        ]
+        if rollers
+        else None,
     }
 
 
@@ -364,7 +381,17 @@ def compute_frf(p: Parameters, s: Settings) -> dict:
         H = frequency_response(p, f, d, output="a_h", h=s.height, lead=s.lead)
         out[d] = {"magnitude": np.abs(H), "phase_deg": np.degrees(np.unwrap(np.angle(H)))}
     exc = {ex: p.v0 / (DEFAULT_PERIODS[ex] * p.delta_l) for ex in EXCITATIONS}
-    return {"frequency_hz": f, "response": out, "excitation_hz": exc}
+    mag = out["unilateral"]["magnitude"]
+    peak = int(np.argmax(mag))
+    return {
+        "frequency_hz": f,
+        "response": out,
+        "excitation_hz": exc,
+        "peak_hz": float(f[peak]),
+        "peak_value": float(mag[peak]),
+        "v0": p.v0,
+        "t0_s": p.t0,
+    }
 
 
 #: Each hypothesis: an id, a label, and what it changes (settings, parameters or distribution).

@@ -354,6 +354,21 @@ def plot_fig9(data_dir: Path) -> Figure:
 # --- Figs. 10-14: sweeps of the maximum peak-to-peak value -------------------------------------
 
 
+PAPER_STYLE = {"color": "k", "mfc": "white", "mew": 1.4, "zorder": 6}
+
+
+def _paper(claim_id: str, symbol: str) -> float:
+    """A value the paper prints (from the transcription, :mod:`elevib.derivation.paper`)."""
+    from elevib.derivation.paper import CLAIMS_BY_ID
+
+    return CLAIMS_BY_ID[claim_id].value(symbol).value
+
+
+def _paper_note(ax, text: str, loc: str = "lower right") -> None:
+    """The paper's statement about a figure, as a boxed note on the plot."""
+    _note(ax, "paper: " + text, loc=loc)
+
+
 @_styled
 def plot_fig10(data_dir: Path) -> Figure:
     """Fig. 10: maximum peak-to-peak acceleration against amplitude H for the four models.
@@ -411,6 +426,24 @@ def plot_fig10(data_dir: Path) -> Figure:
             fontsize=9,
             fontweight="bold",
         )
+    paper = {ex: _paper("S32-limit-amplitudes", f"H_limit_{ex}") for ex in models}
+    previous = None  # (x, labelled above) of the last circle, to keep close labels apart
+    for ex in sorted(paper, key=paper.get):
+        x = paper[ex]
+        ax.plot([x], [LIMIT], "o", ms=9, **{**PAPER_STYLE, "color": MODEL_COLORS[ex]})
+        above = previous is not None and x - previous[0] < 0.2 and not previous[1]
+        ax.annotate(
+            f"{x:g}",
+            xy=(x, LIMIT),
+            xytext=(0, 9 if above else -9),
+            textcoords="offset points",
+            ha="center",
+            va="bottom" if above else "top",
+            fontsize=8,
+            color=MODEL_COLORS[ex],
+        )
+        previous = (x, above)
+    ax.plot([], [], "o", ms=9, **PAPER_STYLE, label="paper's limit amplitudes (open circles)")
     ax.set_xlim(0, 1.02 * h[-1])
     ax.set_ylim(0, HEADROOM * ymax)
     ax.set_xlabel("excitation amplitude H [mm]")
@@ -442,6 +475,16 @@ def plot_fig11(data_dir: Path) -> Figure:
     top.set_xlabel(f"f = $v_0$ / {d['period_m']:g} m [Hz]  (stepped period simulated)", fontsize=9)
     top2 = ax.secondary_xaxis(1.22, functions=_linear_map(v, d["frequency_text_hz"]))
     top2.set_xlabel("f = $v_0$ / Δl [Hz]  (paper's Sec. 3.3 mapping, 1.3-2.0 Hz)", fontsize=9)
+    v_paper, a_paper = _paper("S33-reaches-limit", "v_0"), _paper("S33-reaches-limit", "a_pp")
+    ax.plot(
+        [v_paper],
+        [a_paper],
+        "*",
+        ms=14,
+        **PAPER_STYLE,
+        label=f"paper: reaches {a_paper:.2f} m/s² at {v_paper:g} m/s",
+    )
+    _paper_note(ax, "increases with the velocity", loc="upper left")
     fig.suptitle("Fig. 11: stepped rail (H = 1 mm) at running velocities 3.25-5 m/s", fontsize=10)
     ax.legend(loc="lower right")
     return fig
@@ -474,6 +517,7 @@ def plot_fig12(data_dir: Path) -> Figure:
     ax.set_ylabel(PP_LABEL)
     top = ax.secondary_xaxis("top", functions=_linear_map(load, d["m0_kg"]))
     top.set_xlabel("total mass $m_0$ of the cabin system [kg]")
+    _paper_note(ax, "decreases as the load grows", loc="upper right")
     ax.set_title("Fig. 12: effect of the load (stepped rail)", fontsize=10)
     ax.legend(loc="lower left")
     return fig
@@ -499,6 +543,9 @@ def plot_fig13(data_dir: Path) -> Figure:
         y = float(np.interp(x, L, pp))
         ax.plot([x], [y], marker, color="k", ms=7, zorder=5, clip_on=False)
         text = f"{word}: {y:.3f} m/s² at L = {x:.2f} m"
+        flags = d.get("minimum" if word == "min" else "maximum", {})
+        if flags.get("at_edge") or flags.get("single_sample"):
+            text += " (one sample at the sweep's edge)" if flags.get("at_edge") else " (one sample)"
         if abs(x - half) < 2 * np.min(np.diff(L)):
             text += (
                 " = λ/2:\nthe up-step and the down-step reach\nthe top and bottom shoes "
@@ -522,6 +569,10 @@ def plot_fig13(data_dir: Path) -> Figure:
     top = ax.secondary_xaxis("top", functions=_linear_map(L, d["phase_pi"]))
     top.set_xlabel(f"phase difference 2πL/λ [π rad], λ = {d['period_m']:g} m (stepped period)")
     _note(ax, "the paper quotes 1.3π-2.0π over this range (λ = 2Δl)", loc="lower left")
+    lo, hi = _paper("S34-spacing-trend", "L_min_lo"), _paper("S34-spacing-trend", "L_min_hi")
+    peak = _paper("S34-spacing-trend", "L_peak")
+    ax.axvspan(lo, hi, color="0.85", zorder=0, label=f"paper: smallest at {lo:g}-{hi:g} m")
+    ax.axvline(peak, color="k", ls="--", lw=1.2, zorder=1, label=f"paper: peak at {peak:g} m")
     ax.set_title("Fig. 13: effect of the guide-shoe spacing (stepped rail)", fontsize=10)
     ax.legend(loc="upper left", ncols=2)
     return fig
@@ -548,6 +599,7 @@ def plot_fig14(data_dir: Path) -> Figure:
     ax.set_xlabel("guide-shoe spring stiffness $k_2$ [N/mm]")
     ax.set_ylabel(PP_LABEL)
     where = f"{d['distribution']} rail, " if "distribution" in d else ""
+    _paper_note(ax, "increases with k2; the stepped rail fluctuates locally")
     ax.set_title(f"Fig. 14: effect of the guide-shoe spring ({where}H = 1 mm)", fontsize=10)
     ax.legend(loc="upper left", ncols=3)
     return fig

@@ -21,12 +21,7 @@ Filters (registered on both environments)
 ``num``            3-4 significant digits for numbers, strings as they are, ``None`` as "—".
 ``verdict_class``  CSS class of a verdict badge (``v-good``, ``v-near``, ``v-bad``, ``v-info``,
                    ``v-none``).
-``factor``         how far a ratio is from 1, as a factor >= 1 (``max(r, 1/r)``).
-``by_factor``      numeric ``differs`` rows sorted by :func:`factor`, largest first.
-``for_figure``     the rows (claims, headline rows) whose ``figure`` label names a figure number.
-``exp``            ``math.exp``.
 ``example``        a row that illustrates a verdict (a term-level row when there is one).
-``at_max``, ``at_min``  the abscissa at the largest / smallest ordinate of two parallel lists.
 ``md_cell``        escape text for a Markdown table cell.
 ``md_code``        a Markdown code span (backticks doubled when needed).
 ``tex``            LaTeX (a small subset) to inline MathML; ``tex(block=True)`` for display.
@@ -101,29 +96,6 @@ def num(value: Any, sig: int = 4) -> str:
     return f"{mantissa} \u00d7 10{str(int(exponent)).translate(_SUPERSCRIPT)}"
 
 
-def factor(ratio: Any) -> float | None:
-    """``max(r, 1/r)`` for a positive ratio, else ``None``."""
-    if not isinstance(ratio, int | float) or isinstance(ratio, bool) or not ratio > 0:
-        return None
-    return max(ratio, 1.0 / ratio)
-
-
-def by_factor(rows: Iterable[dict]) -> list[dict]:
-    """Headline rows that ``differ`` and have a numeric ratio, largest factor first."""
-    chosen = [r for r in rows if r.get("verdict") == "differs" and factor(r.get("ratio"))]
-    return sorted(chosen, key=lambda r: (-factor(r["ratio"]), r["claim_id"], r["quantity"]))
-
-
-def for_figure(rows: Iterable[dict], number: int) -> list[dict]:
-    """Rows whose ``figure`` label ("Fig. 14", "Figs. 14, 15") names figure ``number``."""
-    out = []
-    for r in rows:
-        label = r.get("figure") or ""
-        if str(number) in re.findall(r"\d+", label):
-            out.append(r)
-    return out
-
-
 def example(rows: Iterable[dict], verdict: str) -> dict:
     """A row with the given verdict to illustrate it: a term-level row (id ending in ``-N``)
     when there is one, else the first."""
@@ -134,22 +106,6 @@ def example(rows: Iterable[dict], verdict: str) -> dict:
     return (detail or chosen)[0]
 
 
-def _at(xs: list, ys: list, pick) -> Any:
-    if len(xs) != len(ys) or not ys:
-        raise ValueError("at_max/at_min need two non-empty lists of the same length")
-    return xs[ys.index(pick(ys))]
-
-
-def at_max(ys: list, xs: list) -> Any:
-    """The ``x`` at which ``y`` is largest (first one)."""
-    return _at(xs, ys, max)
-
-
-def at_min(ys: list, xs: list) -> Any:
-    """The ``x`` at which ``y`` is smallest (first one)."""
-    return _at(xs, ys, min)
-
-
 #: Verdict -> badge class.  Anything not listed is a disagreement ("v-bad").
 VERDICT_CLASSES = {
     "agrees": "v-good",
@@ -157,8 +113,9 @@ VERDICT_CLASSES = {
     "computed": "v-info",
     "input": "v-info",
     "not reproducible": "v-none",
-    "not a number": "v-none",
     "not determined": "v-none",
+    "consistent": "v-good",
+    "inconsistent": "v-near",
     "illegible": "v-none",
     "missing in text": "v-none",
 }
@@ -447,17 +404,95 @@ def inline_math(value: Any) -> Any:
     return Markup(text) if isinstance(value, Markup) else text
 
 
+_UNIT_POWERS = {"^2": "\u00b2", "^3": "\u00b3", "^4": "\u2074", "^-1": "\u207b\u00b9"}
+
+
+def unit(text: Any) -> str:
+    """A unit as it is typeset: ``kg*m^2`` -> ``kg·m²``, ``N*s/m`` -> ``N·s/m``."""
+    out = str(text or "").replace("*", "\u00b7")
+    for power, sup in _UNIT_POWERS.items():
+        out = out.replace(power, sup)
+    return out
+
+
+def tex_or_code(latex: str) -> Markup:
+    """Display MathML of ``latex``, or the raw LaTeX as code where the converter cannot read it
+    (printed lines of the extracted text may hold unbalanced brackets)."""
+    try:
+        return tex(latex, block=True)
+    except TexError:
+        return Markup("<pre><code>") + escape(latex) + Markup("</code></pre>")
+
+
+def percent(fraction: float) -> float:
+    """A fraction as a percentage, for display (``0.1`` -> ``10``)."""
+    return 100.0 * fraction
+
+
+def nonzero(counts: dict) -> list:
+    """The keys of ``counts`` whose value is not zero (to name only the verdicts present)."""
+    return [k for k, v in counts.items() if v]
+
+
+def _toc_entries(text: str, html: bool) -> list[tuple[int, str, str]]:
+    """(level, anchor, title) of the level-2 and level-3 headings of a rendered page."""
+    if html:
+        found = re.finditer(
+            r'<section id="([^"]+)">\s*<h2>(.*?)</h2>|<h3 id="([^"]+)">(.*?)</h3>', text
+        )
+        return [
+            (2, m.group(1), m.group(2)) if m.group(1) else (3, m.group(3), m.group(4))
+            for m in found
+        ]
+    entries = []
+    for m in re.finditer(r"^(##|###) (.+)$", text, re.M):
+        entries.append((len(m.group(1)), slug(m.group(2)), m.group(2)))
+    return entries
+
+
+TOC_MARK = "<!-- toc -->"
+
+
+def with_toc(text: str, html: bool) -> str:
+    """Replace the :data:`TOC_MARK` line with a contents list of sections and subsections."""
+    if TOC_MARK not in text:
+        return text
+    entries = _toc_entries(text, html)
+    if html:
+        lines = ['<nav class="toc" aria-label="Contents"><p class="toc-title">Contents</p><ol>']
+        open_sub = False
+        for level, anchor, title in entries:
+            if level == 2:
+                if open_sub:
+                    lines.append("</ol></li>")
+                    open_sub = False
+                elif len(lines) > 1:
+                    lines.append("</li>")
+                lines.append(f'<li><a href="#{anchor}">{title}</a>')
+            else:
+                if not open_sub:
+                    lines.append("<ol>")
+                    open_sub = True
+                lines.append(f'<li><a href="#{anchor}">{title}</a></li>')
+        lines.append("</ol></li>" if open_sub else "</li>")
+        lines.append("</ol></nav>")
+    else:
+        lines = [
+            ("  " if level == 3 else "") + f"- [{md_cell(title)}](#{anchor})"
+            for level, anchor, title in entries
+        ]
+    return text.replace(TOC_MARK, "\n".join(lines), 1)
+
+
 # ---- environments and rendering ------------------------------------------------------------
 
 FILTERS = {
     "num": num,
+    "unit": unit,
+    "nonzero": nonzero,
+    "percent": percent,
+    "tex_or_code": tex_or_code,
     "verdict_class": verdict_class,
-    "factor": factor,
-    "by_factor": by_factor,
-    "for_figure": for_figure,
-    "exp": math.exp,
-    "at_max": at_max,
-    "at_min": at_min,
     "md_cell": md_cell,
     "md_code": md_code,
     "tex": tex,
@@ -524,12 +559,28 @@ def load_results(path: Path) -> dict:
     return results
 
 
+#: The pages of a report: (Markdown template, HTML template, output stem).
+PAGES = (("report.md.j2", "report.html.j2", "report"), ("errata.md.j2", "errata.html.j2", "errata"))
+
+
 def render(results: dict, templates: Path = TEMPLATES) -> dict[str, str]:
-    """Render both reports; returns ``{"report.md": text, "report.html": text}``."""
-    md = environment(False, templates).get_template("report.md.j2").render(r=results)
-    trusted = {**results, "derivation": _trusted_mathml(results["derivation"])}
-    page = environment(True, templates).get_template("report.html.j2").render(r=trusted)
-    return {"report.md": _tidy(md), "report.html": _tidy(page)}
+    """Render every page of :data:`PAGES` in both formats.
+
+    Returns ``{"report.md": text, "report.html": text, "errata.md": ..., "errata.html": ...}``.
+    """
+    md_env, html_env = environment(False, templates), environment(True, templates)
+    trusted = {
+        **results,
+        "derivation": _trusted_mathml(results["derivation"]),
+        "errata": _trusted_mathml(results.get("errata", {})),
+    }
+    out = {}
+    for md_name, html_name, stem in PAGES:
+        md = md_env.get_template(md_name).render(r=results)
+        page = html_env.get_template(html_name).render(r=trusted)
+        out[f"{stem}.md"] = _tidy(with_toc(md, html=False))
+        out[f"{stem}.html"] = _tidy(with_toc(page, html=True))
+    return out
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -302,8 +302,10 @@ def test_contact_stiffness_vs_k1(cl):
     tan, sec = _row(cl, "k1-tangent"), _row(cl, "k1-secant")
     assert tan["ours"] == pytest.approx(2 * sec["ours"])
     assert sec["ours"] == pytest.approx(470.0 / 1.1e-3, rel=1e-3)
-    assert (tan["verdict"], sec["verdict"]) == ("differs", "agrees")
+    # one rule set (derivation.verdicts): 427.3 N/mm is 6.8 % above k1, close, not "agrees"
+    assert (tan["verdict"], sec["verdict"]) == ("differs", "close")
     m = _row(cl, "m-hertz-vs-geometry")
+    assert m["verdict"] == "close"  # 6 % apart
     assert m["paper"] == pytest.approx(12.47e-3, rel=1e-3)
     assert m["ours"] == pytest.approx(math.sqrt(2 * 80 * 1.1 - 1.1**2) * 1e-3)
 
@@ -395,7 +397,10 @@ def test_units_typo_and_structure(cl):
         assert r["verdict"] == "inconsistent" and r["ratio"] == pytest.approx(1e3)
     for id_ in ("S31-symmetric-structure", "S31-parallel-structure", "S32-linear-structure"):
         assert _row(cl, id_)["verdict"] == "agrees"
-    assert _row(cl, "S32-stepped-worst")["verdict"] == "agrees"
+    # the paper's printed limit amplitudes agree with its own ranking: a consistency check,
+    # with an id of its own (the headline's S32-stepped-worst judges our reproduction)
+    assert _row(cl, "S32-stepped-worst-printed")["verdict"] == "consistent"
+    assert _row(cl, "S32-vs-S33")["verdict"] == "consistent"
 
 
 def test_simulation_claims_are_listed(cl):

@@ -13,8 +13,10 @@ from pathlib import Path
 
 import pytest
 
+from elevib.reports import vocabulary
+
 ROOT = Path(__file__).resolve().parents[1]
-FIGURES = ("fig6", "fig8", "fig9", "fig10", "fig11", "fig12", "fig13", "fig14", "modes", "frf")
+FIGURES = vocabulary.FIGURE_NAMES
 
 
 def make_report(out: Path, params: Path | None = None, jobs: int = 2) -> None:

@@ -17,22 +17,13 @@ from pathlib import Path
 import pytest
 
 from elevib.reports import render as rd
+from elevib.reports import vocabulary
 
 ROOT = Path(__file__).resolve().parent.parent
 MATHML_NS = "http://www.w3.org/1998/Math/MathML"
 DOI = "https://doi.org/10.1007/s12206-023-0109-2"
-SECTIONS = [
-    "1. Summary",
-    "2. The model and its assumptions",
-    "3. The derivation, step by step",
-    "4. The audit of the printed equations",
-    "5. The figures, one by one",
-    "6. Modes and frequency response",
-    "7. The headline table",
-    "8. Why we disagree",
-    "9. Discussion and how to reproduce",
-]
-FIGURES = ("fig6", "fig8", "fig9", "fig10", "fig11", "fig12", "fig13", "fig14", "modes", "frf")
+SECTIONS = [title for _, title in vocabulary.SECTIONS]
+FIGURES = vocabulary.FIGURE_NAMES
 VOID = {
     "area",
     "base",

@@ -1,0 +1,194 @@
+"""The report's vocabulary, one source for every list it names.
+
+Figure names, numbers, titles and captions; the data files behind them; the rail models and
+distributions; the report's sections; the verdicts and their tolerances (from
+:mod:`elevib.derivation.verdicts`).  :func:`as_record` publishes it all to the templates through
+``results.json`` (key ``vocabulary``), the Makefile's lists are checked against it by the tests,
+and the figure and compute modules import it.
+
+Examples
+--------
+>>> FIGURE_NAMES[:3]
+('fig6', 'fig8', 'fig9')
+>>> FIGURES_BY_NAME["fig10"].number
+10
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+from elevib.derivation import verdicts
+
+MODELS = ("sinusoidal", "triangular", "stepped", "pulsed")
+DISTRIBUTIONS = ("parallel", "symmetrical", "unilateral")
+
+
+@dataclass(frozen=True)
+class Figure:
+    """One figure of the report: ``name`` (file stem), the paper's ``number`` (None for ours)."""
+
+    name: str
+    number: int | None
+    title: str
+    caption: str
+    data: tuple[str, ...]
+
+
+FIGURES = (
+    Figure(
+        "fig6",
+        6,
+        "Fig. 6: contact force against roller deformation",
+        "Our Fig. 6: the contact force of Eqs. (12) to (14) against the radial deformation of "
+        "the roller, with the strain limit, Table 1's stiffness and the secant through the "
+        "limit point.",
+        ("contact",),
+    ),
+    Figure(
+        "fig8",
+        8,
+        "Fig. 8: the three distributions of the rail error",
+        "Our Fig. 8: cabin acceleration for a sinusoidal rail error that is parallel, "
+        "symmetrical or on one side only.",
+        ("fig8",),
+    ),
+    Figure(
+        "fig9",
+        9,
+        "Fig. 9: time histories for the four rail models",
+        "Our Fig. 9: cabin acceleration for the four rail models of Eqs. (5) to (8) at "
+        "amplitudes of 1 to 3.5 mm.",
+        ("fig9",),
+    ),
+    Figure(
+        "fig10",
+        10,
+        "Fig. 10: peak-to-peak acceleration against amplitude",
+        "Our Fig. 10: maximum peak-to-peak acceleration against the rail amplitude, with the "
+        "limit amplitude of each rail model; the paper's limit amplitudes are marked on the "
+        "limit line.",
+        ("fig10",),
+    ),
+    Figure(
+        "fig11",
+        11,
+        "Fig. 11: running velocity (stepped rail)",
+        "Our Fig. 11: maximum peak-to-peak acceleration against the running velocity, stepped "
+        "rail, 1 mm; the paper's point (3.75 m/s at the limit) is marked.",
+        ("fig11",),
+    ),
+    Figure(
+        "fig12",
+        12,
+        "Fig. 12: passenger load (stepped rail)",
+        "Our Fig. 12: maximum peak-to-peak acceleration against the passenger load, stepped "
+        "rail, 1 mm, with the paper's trend.",
+        ("fig12",),
+    ),
+    Figure(
+        "fig13",
+        13,
+        "Fig. 13: shoe spacing (stepped rail)",
+        "Our Fig. 13: maximum peak-to-peak acceleration against the spacing of the top and "
+        "bottom shoes, stepped rail, 1 mm; the paper's peak and its band of smallest response "
+        "are marked.",
+        ("fig13",),
+    ),
+    Figure(
+        "fig14",
+        14,
+        "Fig. 14: guide-shoe stiffness",
+        "Our Fig. 14: maximum peak-to-peak acceleration against the guide-shoe stiffness, the "
+        "four rail models, 1 mm, with the paper's trends.",
+        ("fig14",),
+    ),
+    Figure(
+        "modes",
+        None,
+        "Mode shapes",
+        "The six mode shapes of Table 1's elevator.",
+        ("modes",),
+    ),
+    Figure(
+        "frf",
+        None,
+        "Frequency response",
+        "Frequency response of the cabin acceleration to one rail (unilateral), at the running "
+        "velocity of the parameter file: the notches depend on the delay t0 = L/v0 between the "
+        "top and bottom shoes.",
+        ("frf",),
+    ),
+)
+FIGURE_NAMES = tuple(f.name for f in FIGURES)
+FIGURES_BY_NAME = {f.name: f for f in FIGURES}
+#: The paper's figures that the report reproduces (Section 5), in order.
+PAPER_FIGURES = tuple(f for f in FIGURES if f.number is not None)
+
+#: The data targets of :mod:`elevib.reports.compute`, one JSON file each.
+DATA_NAMES = (
+    "table1",
+    "contact",
+    "fig8",
+    "fig9",
+    "fig10",
+    "fig11",
+    "fig12",
+    "fig13",
+    "fig14",
+    "modes",
+    "frf",
+    "hypotheses",
+    "printed",
+)
+
+#: The report's sections: (anchor, heading).
+SECTIONS = (
+    ("summary", "1. Summary"),
+    ("model", "2. The model and its assumptions"),
+    ("derivation", "3. The derivation, step by step"),
+    ("audit", "4. The audit of the printed equations"),
+    ("figures", "5. The figures, one by one"),
+    ("modes", "6. Modes and frequency response"),
+    ("headline", "7. The headline table"),
+    ("hypotheses", "8. Why we disagree"),
+    ("discussion", "9. Discussion and how to reproduce"),
+    ("appendix", "Appendix: the audit tables"),
+)
+
+
+def as_record() -> dict:
+    """Everything above as plain data for ``results.json``."""
+    from elevib.sim import curves
+
+    return {
+        "models": list(MODELS),
+        "distributions": list(DISTRIBUTIONS),
+        "figures": [asdict(f) for f in FIGURES],
+        "paper_figures": [f.name for f in PAPER_FIGURES],
+        "sections": [list(s) for s in SECTIONS],
+        "verdicts": [[name, meaning] for name, meaning in verdicts.VERDICTS.items()],
+        "compared": list(verdicts.COMPARED),
+        "tolerances": {
+            "agree": verdicts.AGREE,
+            "about": verdicts.ABOUT,
+            "close": verdicts.CLOSE,
+            "trend_coverage": verdicts.TREND_COVERAGE,
+            "structural": verdicts.STRUCTURAL,
+            "noise": curves.NOISE,
+        },
+    }
+
+
+__all__ = [
+    "DATA_NAMES",
+    "DISTRIBUTIONS",
+    "FIGURES",
+    "FIGURES_BY_NAME",
+    "FIGURE_NAMES",
+    "MODELS",
+    "PAPER_FIGURES",
+    "SECTIONS",
+    "Figure",
+    "as_record",
+]
