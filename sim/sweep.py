@@ -1,20 +1,32 @@
 """Parameter sweeps behind Figs. 10-14: stream one metric per point, never whole time series.
 
 A sweep varies one quantity of a case (the other ones fixed) and yields ``(value, metric)``
-pairs as it goes, so that memory stays at one record whatever the number of points.
+pairs as it goes, computed a chunk of points at a time by the batched engine
+(:mod:`sim.batch`), so that memory stays at a few records whatever the number of points.
 """
 
 from __future__ import annotations
 
 import sys
+import warnings
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
 
-from elevib.sim.excitation import PiecewiseLinear
+from elevib.sim.batch import Basis, batch_responses
 from elevib.sim.params import Parameters
-from elevib.sim.run import Settings, case_inputs, case_system, check_case, metric, response
+from elevib.sim.run import (
+    ResolutionWarning,
+    Settings,
+    case_inputs,
+    case_system,
+    check_case,
+    initial_state,
+    metric,
+    resolution_check,
+)
+from elevib.sim.solver import ENGINES, time_grid
 
 #: Sweeps of at least this many points import ``scipy.signal`` for its faster ``lfilter``.
 LFILTER_POINTS = 750
@@ -84,6 +96,88 @@ class SweepPoint:
     metric: float
 
 
+def _metrics(
+    variable: str,
+    values: list[float],
+    excitation: str,
+    distribution: str,
+    amplitude: float,
+    params: Parameters,
+    settings: Settings,
+    engine: str,
+) -> np.ndarray:
+    """The metric of every value, by the batched engine (:mod:`sim.batch`).
+
+    Rails that the variable does not change are built once and cases that share a system are
+    run together (one system for amplitude and velocity, one rail input for k2 and load).  An
+    amplitude only scales the unit-amplitude rails, so an amplitude sweep is one response and a
+    superposition (:class:`sim.batch.Basis`): the initial states of :class:`Settings` are all
+    linear in the rails.
+    """
+    t = time_grid(settings.duration, settings.fs)
+
+    def rows(y: np.ndarray) -> np.ndarray:
+        return np.array([metric(r, settings) for r in y])
+
+    scale = VARIABLES[variable].scale
+    if variable == "amplitude":
+        for v in values:
+            check_case(excitation, distribution, v * scale)
+        system = case_system(params, settings)
+        _warn_resolution([system], settings)
+        u, sampled = case_inputs(params, excitation, distribution, 1.0, settings)
+        x0 = initial_state(system, u, params, excitation, settings)
+        basis = Basis.build(system, [sampled], t, x0=x0[None, :], engine=engine)
+        return basis.reduce(np.asarray(values)[:, None] * scale, rows)
+    fixed = None
+    if variable in ("k2", "load"):
+        fixed = case_inputs(params, excitation, distribution, amplitude, settings)
+    shared = case_system(params, settings) if variable == "velocity" else None
+    systems, inputs, x0 = [], [], []
+    for v in values:
+        p = _apply(params, variable, v * scale)
+        sys_ = shared or case_system(p, settings)
+        u, sampled = fixed or case_inputs(p, excitation, distribution, amplitude, settings)
+        systems.append(sys_)
+        inputs.append(sampled)
+        x0.append(initial_state(sys_, u, p, excitation, settings))
+    _warn_resolution(systems, settings)
+    return batch_responses(systems, inputs, t, x0=np.array(x0), engine=engine, reduce=rows)
+
+
+def _warn_resolution(systems: list, settings: Settings) -> None:
+    seen: set[str] = set()
+    for sys_ in {id(s): s for s in systems}.values():
+        for msg in resolution_check(sys_, settings.fs):
+            if msg not in seen:
+                seen.add(msg)
+                warnings.warn(msg, ResolutionWarning, stacklevel=3)
+
+
+def _resolve_engine(engine: str, n: int) -> str:
+    if engine == "auto":
+        return "lfilter" if ("scipy.signal" in sys.modules or n >= LFILTER_POINTS) else "lapack"
+    if engine not in ENGINES:
+        raise ValueError(f"engine must be 'auto' or one of {', '.join(ENGINES)}, got {engine!r}")
+    return engine
+
+
+def _prepare(variable, values, excitation, distribution, amplitude, params, settings):
+    if variable not in VARIABLES:
+        raise ValueError(f"variable = {variable!r}: must be one of {', '.join(VARIABLES)}")
+    if params is None:
+        from elevib.sim.params import load_parameters
+
+        params = load_parameters()
+    settings = settings or Settings()
+    check_case(excitation, distribution, amplitude)
+    vals = [float(v) for v in values]
+    for v in vals:
+        if not np.isfinite(v):
+            raise ValueError(f"{variable} value {v!r}: must be finite")
+    return vals, params, settings
+
+
 def sweep(
     variable: str,
     values: Iterable[float],
@@ -94,6 +188,7 @@ def sweep(
     settings: Settings | None = None,
     progress: Callable[[int], None] | None = None,
     engine: str = "auto",
+    chunk: int = 16,
 ) -> Iterator[SweepPoint]:
     """Vary one quantity and stream the cabin's peak-to-peak metric.
 
@@ -110,69 +205,47 @@ def sweep(
     settings : Settings, optional
         Record and metric choices.
     progress : callable, optional
-        Called with the number of points done after each point.
+        Called with the number of points done before each point is yielded.
     engine : {"auto", "lapack", "lfilter"}
         Recurrence engine of the solver.  ``"auto"`` takes ``"lfilter"`` (about 0.8 ms faster
         a response) when ``scipy.signal`` is already imported or the sweep has at least
         :data:`LFILTER_POINTS` points, which pay for its 0.6 s import; else ``"lapack"``.
+    chunk : int
+        Points computed together by the batched engine (:mod:`sim.batch`) before they are
+        yielded; memory stays at a few records whatever the number of points.
 
     Yields
     ------
     SweepPoint
     """
-    if variable not in VARIABLES:
-        raise ValueError(f"variable = {variable!r}: must be one of {', '.join(VARIABLES)}")
-    if params is None:
-        from elevib.sim.params import load_parameters
-
-        params = load_parameters()
-    settings = settings or Settings()
-    check_case(excitation, distribution, amplitude)
-    if engine == "auto":
-        n = len(values) if hasattr(values, "__len__") else 0
-        engine = "lfilter" if ("scipy.signal" in sys.modules or n >= LFILTER_POINTS) else "lapack"
-    scale = VARIABLES[variable].scale
-    system = case_system(params, settings) if variable == "amplitude" else None
-    # Rails that the variable does not change are built once (k2 and load change only the
-    # system; an amplitude scales the unit-amplitude rails exactly).
-    fixed = None
-    if variable in ("k2", "load"):
-        fixed = case_inputs(params, excitation, distribution, amplitude, settings)
-    elif variable == "amplitude":
-        fixed = case_inputs(params, excitation, distribution, 1.0, settings)
-    for n, v in enumerate(values, start=1):
-        v = float(v)
-        if not np.isfinite(v):
-            raise ValueError(f"{variable} value {v!r}: must be finite")
-        inputs = fixed
-        if variable == "amplitude":
-            p, amp, sys_ = params, v * scale, system
-            rails = fixed[0]
-            inputs = (
-                PiecewiseLinear(rails.t, rails.left * amp, rails.right * amp),
-                fixed[1].scaled(amp),
-            )
-        else:
-            p, amp = _apply(params, variable, v * scale), amplitude
-            sys_ = case_system(p, settings)
-        r = response(
-            p,
-            excitation,
-            distribution,
-            amp,
-            settings,
-            outputs="a_h",
-            system=sys_,
-            final_state=False,
-            engine=engine,
-            inputs=inputs,
-        )
-        point = SweepPoint(v, metric(r.y[0], settings))
-        if progress is not None:
-            progress(n)
-        yield point
+    vals, params, settings = _prepare(
+        variable, values, excitation, distribution, amplitude, params, settings
+    )
+    engine = _resolve_engine(engine, len(vals))
+    done = 0
+    for i in range(0, len(vals), chunk):
+        part = vals[i : i + chunk]
+        m = _metrics(variable, part, excitation, distribution, amplitude, params, settings, engine)
+        for v, mv in zip(part, m, strict=True):
+            done += 1
+            if progress is not None:
+                progress(done)
+            yield SweepPoint(v, float(mv))
 
 
-def sweep_array(variable: str, values: Iterable[float], **case) -> np.ndarray:
-    """The metrics of :func:`sweep` as an array (same order as ``values``)."""
-    return np.array([pt.metric for pt in sweep(variable, values, **case)])
+def sweep_array(
+    variable: str,
+    values: Iterable[float],
+    excitation: str = "stepped",
+    distribution: str = "unilateral",
+    amplitude: float = 1e-3,
+    params: Parameters | None = None,
+    settings: Settings | None = None,
+    engine: str = "auto",
+) -> np.ndarray:
+    """The metrics of :func:`sweep` as an array (same order as ``values``), in one batch."""
+    vals, params, settings = _prepare(
+        variable, values, excitation, distribution, amplitude, params, settings
+    )
+    engine = _resolve_engine(engine, len(vals))
+    return _metrics(variable, vals, excitation, distribution, amplitude, params, settings, engine)
