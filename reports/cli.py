@@ -107,6 +107,9 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--initial-state", default="rest", choices=("rest", "static", "periodic"))
     s.add_argument("--out", type=Path, help="write the time series (CSV) to this file")
     s.add_argument("--json", action="store_true", help="print JSON")
+    s.add_argument("--rail-left", type=Path, help="survey CSV of the left rail (shoes 1, 2)")
+    s.add_argument("--rail-right", type=Path, help="survey CSV of the right rail (shoes 3, 4)")
+    s.add_argument("--travel", choices=("up", "down"), help="travel direction on the rails")
 
     m = add("modes", "natural frequencies, damping ratios and mode shapes")
     m.add_argument("--params", type=Path, help="parameter file (TOML, paper units)")
@@ -215,12 +218,14 @@ def cmd_report(args) -> int:
 
 def cmd_simulate(args) -> int:
     from elevib.sim import metrics as mt
+    from elevib.sim.rails import case_inputs, rails_for
     from elevib.sim.run import LIMIT, metric, response
 
     p = _params(args.params, args.velocity)
     s = _settings(args)
     if args.out is not None:
         _check_writable(args.out)
+    rails = rails_for(args.rail_left, args.rail_right, args.params, args.travel)
     outs = ("a_h", "x", "theta", "F1", "F2", "F3", "F4")
     r = response(
         p,
@@ -230,6 +235,7 @@ def cmd_simulate(args) -> int:
         s,
         outputs=outs,
         final_state=False,
+        inputs=None if rails is None else case_inputs(rails, p, s),
     )
     a = r["a_h"]
     res = {
@@ -243,6 +249,7 @@ def cmd_simulate(args) -> int:
             "height_m": s.height,
             "initial_state": s.initial_state,
             "params": str(args.params or "Table 1"),
+            "rails": None if rails is None else {"files": rails.names, "travel": rails.direction},
         },
         "metric": {"name": s.metric, "weighting": s.weighting, "value_m_s2": metric(a, s)},
         "peak_to_peak_literal_m_s2": mt.peak_to_peak_literal(a),

@@ -510,9 +510,16 @@ def _overrides_layer(overrides: Mapping[str, Any]) -> _Layer:
     return _Layer("overrides", nested)
 
 
+#: Sections of a parameter file that other modules read (``[rails]``: :mod:`sim.rails`);
+#: :func:`load_parameters` leaves them alone.
+FOREIGN_SECTIONS = ("rails",)
+
+
 def _check_layer(layer: _Layer) -> None:
     """Structure and type checks of one layer (ranges are checked after the merge)."""
     for section, entries in layer.data.items():
+        if section in FOREIGN_SECTIONS:
+            continue
         if section not in _SECTIONS:
             raise ParameterError(
                 f"{layer.where(section)}: unknown section [{section}]; "
@@ -570,6 +577,8 @@ def load_parameters(
     for layer in layers:
         _check_layer(layer)
         for section, entries in layer.data.items():
+            if section in FOREIGN_SECTIONS:
+                continue
             for key, value in entries.items():
                 merged[(section, key)] = (value, layer)
 
