@@ -1,0 +1,318 @@
+"""``elevib study tolerance``: the joint-tolerance Monte Carlo on random rails (:mod:`sim.study`).
+
+Work goes out in batches (``--batch`` cases, default 2000); each batch is seeded by its index,
+so the numbers do not depend on where or in which order batches run: in this process
+(``--workers 1``), in local worker processes (default: one per core), on a
+``distributed.LocalCluster`` (``--dask-workers N``) or on an existing Dask cluster
+(``--scheduler ADDRESS``).  Every finished batch is written at once to ``OUT/batches/`` (atomic
+rename), so an interrupted study keeps what it finished and ``--resume`` continues it.  At the end
+``OUT/tolerance.json`` (the summary) and ``OUT/cases.csv`` (one metric per case) are written.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+EXAMPLES = """  elevib study tolerance --cases 10000 --seed 1 --json
+  elevib study tolerance --cases 100000 --seed 1 --step-mm 0.3 --dask-workers 2
+  elevib study tolerance --cases 100000 --seed 1 --scheduler tcp://10.0.0.5:8786 --resume"""
+
+
+class UsageError(ValueError):
+    """A bad option or study folder: one line, exit 2 (``reports.cli.main`` catches ValueError,
+    also when the CLI runs as ``python -m elevib.reports.cli``, a second module instance)."""
+
+
+def register(add) -> None:
+    """Add the ``study`` parser (light imports only)."""
+    from elevib.reports.cli import _common, _float_in
+
+    p = add("study", "design studies on random rails (tolerance Monte Carlo)", EXAMPLES)
+    sub = p.add_subparsers(dest="study", metavar="STUDY", required=True)
+    t = sub.add_parser(
+        "tolerance",
+        help="probability of exceeding the GB/T 10058 limit for a joint tolerance",
+        description="Monte Carlo over random rails whose joint steps (and kinks) are drawn from "
+        "a tolerance; prints the probability of exceeding each limit with a 95 %% Wilson "
+        "interval.  Defaults: Table 1 car at its rated speed, joint step +-0.5 mm uniform "
+        "(an assumption of this project, not a standard's value), no kink.",
+        epilog="examples:\n" + EXAMPLES,
+        formatter_class=p.formatter_class,
+    )
+    t.add_argument("--cases", type=int, default=10_000, help="number of random rails (10000)")
+    t.add_argument("--seed", type=int, default=0, help="seed of the random rails (0)")
+    t.add_argument("--batch", type=int, default=2000, help="cases per batch/task (2000)")
+    t.add_argument(
+        "--step-mm",
+        type=_float_in("--step-mm", 0.0, 10.0),
+        default=0.5,
+        help="joint step tolerance +- [mm], 0-10 (default 0.5)",
+    )
+    t.add_argument(
+        "--kink-mm-per-m",
+        type=_float_in("--kink-mm-per-m", 0.0, 10.0),
+        default=0.0,
+        help="joint kink tolerance +- [mm/m], 0-10 (default 0)",
+    )
+    t.add_argument(
+        "--tolerance-distribution",
+        choices=("uniform", "normal"),
+        default="uniform",
+        help="uniform on +-limit, or normal with sigma = limit/3 clipped to +-limit",
+    )
+    _common(t)
+    where = t.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=int, help="local worker processes (default: all cores)")
+    where.add_argument("--dask-workers", type=int, help="start a distributed.LocalCluster")
+    where.add_argument("--scheduler", help="address of an existing Dask scheduler")
+    t.add_argument("--out", type=Path, default=Path("build/study-tolerance"), help="folder")
+    t.add_argument("--resume", action="store_true", help="continue the study in --out")
+    t.add_argument("--json", action="store_true", help="print JSON")
+
+
+def _study(args):
+    from elevib.reports.cli import _params, _settings
+    from elevib.sim.study import RailSpec, Study, Tolerance
+
+    for name, lo in (("cases", 1), ("batch", 1), ("seed", 0)):
+        if getattr(args, name) < lo:
+            raise UsageError(f"--{name} = {getattr(args, name)}: must be an integer >= {lo}")
+    if args.cases > 100_000_000:
+        raise UsageError(f"--cases = {args.cases}: at most 100000000")
+    for name in ("workers", "dask_workers"):
+        v = getattr(args, name)
+        if v is not None and not 1 <= v <= 1024:
+            raise UsageError(f"--{name.replace('_', '-')} = {v}: must be in [1, 1024]")
+    spec = RailSpec(
+        step=Tolerance(args.step_mm * 1e-3, args.tolerance_distribution),
+        kink=Tolerance(args.kink_mm_per_m * 1e-3, args.tolerance_distribution),
+    )
+    return Study(
+        _params(args.params, args.velocity),
+        _settings(args),
+        spec,
+        args.cases,
+        args.seed,
+        args.batch,
+    )
+
+
+def describe(study) -> dict:
+    """The study's defining inputs as plain data (what ``--resume`` must find unchanged)."""
+    from dataclasses import asdict
+
+    return {
+        "params": study.params.to_paper_units(),
+        "settings": asdict(study.settings),
+        "spec": asdict(study.spec),
+        "cases": study.cases,
+        "seed": study.seed,
+        "batch": study.batch,
+    }
+
+
+def _batch_path(out: Path, b: int) -> Path:
+    return out / "batches" / f"b{b:07d}.npy"
+
+
+def _save(out: Path, b: int, values) -> None:
+    import numpy as np
+
+    from elevib.reports.io import write_bytes
+
+    buf = io.BytesIO()
+    np.save(buf, np.asarray(values, dtype=float))
+    write_bytes(_batch_path(out, b), buf.getvalue())
+
+
+def _pending(study, out: Path, resume: bool) -> list[int]:
+    from elevib.reports.io import clean, read_json, write_json
+
+    manifest = out / "study.json"
+    want = clean(describe(study))
+    if resume:
+        if not manifest.is_file():
+            raise UsageError(f"--resume: {out} holds no study (no study.json)")
+        if read_json(manifest) != want:
+            raise UsageError(f"--resume: {out} holds a different study (see its study.json)")
+    else:
+        for old in (out / "batches").glob("b*.npy"):
+            old.unlink()
+        write_json(manifest, want)
+    return [b for b in range(study.n_batches) if not _batch_path(out, b).is_file()]
+
+
+def _single_threaded_env():
+    """BLAS in worker processes runs one thread each (one process per core)."""
+    keys = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+    saved = {k: os.environ.get(k) for k in keys}
+    for k in keys:
+        os.environ[k] = "1"
+    return saved
+
+
+def _restore(saved: dict) -> None:
+    for k, v in saved.items():
+        if v is None:
+            os.environ.pop(k, None)
+        else:
+            os.environ[k] = v
+
+
+def execute(study, out: Path, todo: list[int], mode: str, n: int | None, done) -> None:
+    """Run the batches ``todo`` and call ``done(b, values)`` as each one finishes.
+
+    ``mode``: ``"local"`` (``n`` processes; ``n = 1`` runs in this process), ``"dask"`` (a
+    LocalCluster of ``n`` workers) or a scheduler address.
+    """
+    from elevib.sim.study import task
+
+    if not todo:
+        return
+    if mode == "local" and (n or 1) == 1:
+        for b in todo:
+            done(*task(study, b))
+        return
+    if mode == "local":
+        import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor, as_completed
+
+        saved = _single_threaded_env()
+        try:
+            ctx = multiprocessing.get_context("spawn")
+            with ProcessPoolExecutor(max_workers=min(n, len(todo)), mp_context=ctx) as pool:
+                _restore(saved)
+                futures = [pool.submit(task, study, b) for b in todo]
+                for fut in as_completed(futures):
+                    done(*fut.result())
+        finally:
+            _restore(saved)
+        return
+    try:
+        from dask.distributed import Client, LocalCluster, as_completed
+    except ImportError:
+        raise UsageError(
+            "--dask-workers/--scheduler need Dask: pip install 'elevib[cluster]'"
+        ) from None
+    cluster = None
+    if mode == "dask":
+        cluster = LocalCluster(
+            n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None
+        )
+        client = Client(cluster)
+    else:
+        client = Client(mode)
+    try:
+        futures = [client.submit(task, study, b, pure=False) for b in todo]
+        for fut in as_completed(futures):
+            done(*fut.result())
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def run_study(study, out: Path, mode: str = "local", n: int | None = 1, resume=False, bar=None):
+    """Run (or continue) ``study`` into ``out`` and return the summary (also written)."""
+    import numpy as np
+
+    from elevib.reports.io import write_csv, write_json
+    from elevib.sim.study import LIMITS, wilson_interval
+
+    out.mkdir(parents=True, exist_ok=True)
+    todo = _pending(study, out, resume)
+    t0 = time.perf_counter()
+    finished = [study.n_batches - len(todo)]
+
+    def done(b, values):
+        _save(out, b, values)
+        finished[0] += 1
+        if bar is not None:
+            bar.update(finished[0])
+
+    execute(study, out, todo, mode, n, done)
+    elapsed = time.perf_counter() - t0
+    metrics = np.concatenate([np.load(_batch_path(out, b)) for b in range(study.n_batches)])
+    computed = sum(study.batch_size(b) for b in todo)
+    K = 4 * study.joints().size  # the basis size of sim.study (2 rails x joints x step, kink)
+    N = int(round(study.settings.duration * study.settings.fs)) + 1
+    exceed, ci = {}, {}
+    for name, limit in LIMITS.items():
+        k = int(np.count_nonzero(metrics > limit))
+        exceed[name] = k / metrics.size
+        ci[name] = list(wilson_interval(k, metrics.size))
+    summary = {
+        "cases": int(metrics.size),
+        "seed": study.seed,
+        "batch": study.batch,
+        "exceed_probability": exceed,
+        "ci95": ci,
+        "ci_method": "Wilson score interval, 95 % (z = 1.96), from the number of cases",
+        "limits_m_s2": LIMITS,
+        "metric": {
+            "name": study.settings.metric,
+            "weighting": study.settings.weighting,
+            "mean_m_s2": float(metrics.mean()),
+            "p50_m_s2": float(np.percentile(metrics, 50)),
+            "p95_m_s2": float(np.percentile(metrics, 95)),
+            "max_m_s2": float(metrics.max()),
+        },
+        "tolerance": {
+            "step_mm": study.spec.step.limit * 1e3,
+            "kink_mm_per_m": study.spec.kink.limit * 1e3,
+            "distribution": study.spec.step.distribution,
+            "section_m": study.spec.section or study.params.delta_l,
+            "joints_per_rail": int(study.joints().size),
+        },
+        "velocity_m_s": study.params.v0,
+        "engine": {"basis_size": K, "samples": N, "flops_per_case": 2 * N * K + 2 * N},
+        "cases_computed": computed,
+        "elapsed_s": elapsed,
+        "cases_per_s": computed / elapsed if computed and elapsed > 0 else None,
+        "where": mode if mode in ("local", "dask") else "scheduler",
+        "workers": n,
+    }
+    write_csv(out / "cases.csv", {"case": np.arange(metrics.size), "metric_m_s2": metrics})
+    stable = {k: v for k, v in summary.items() if k not in ("elapsed_s", "cases_per_s")}
+    write_json(out / "tolerance.json", stable)
+    return summary
+
+
+def cmd_study(args) -> int:
+    """``elevib study tolerance``."""
+    from elevib.reports.cli import _finite, _Progress
+
+    study = _study(args)
+    if args.dask_workers is not None:
+        mode, n = "dask", args.dask_workers
+    elif args.scheduler is not None:
+        mode, n = args.scheduler, None
+    else:
+        mode, n = "local", args.workers or os.cpu_count() or 1
+    bar = _Progress(study.n_batches, enabled=sys.stderr.isatty() and not args.quiet)
+    summary = run_study(study, args.out, mode, n, args.resume, bar)
+    bar.close()
+    summary["out"] = str(args.out)
+    if args.json:
+        print(json.dumps(_finite(summary), indent=1, sort_keys=True))
+    else:
+        for name, p in summary["exceed_probability"].items():
+            lo, hi = summary["ci95"][name]
+            print(
+                f"{summary['cases']} cases: P(exceed {name} limit "
+                f"{summary['limits_m_s2'][name]:.2f} m/s^2) = {p:.4f} "
+                f"(95 % Wilson interval {lo:.4f}-{hi:.4f})"
+            )
+        rate = summary["cases_per_s"]
+        print(
+            f"  {rate:.0f} cases/s; results in {args.out}" if rate else f"  results in {args.out}"
+        )
+    return 0
+
+
+COMMANDS = {"study": cmd_study}

@@ -1,0 +1,236 @@
+"""Random rails from an installation tolerance, and the tolerance Monte Carlo study.
+
+Random rails
+------------
+A rail is made of straight sections of length ``dl`` (the bracket spacing).  At each joint
+``s_j = s0 + offset + j dl`` the next section starts displaced by a **joint step** ``d_j`` [m]
+and turned by a **joint kink** ``k_j`` [m/m] relative to the previous one; the rail is straight
+and on its reference line before the first joint.  So, with ``H`` the unit step and ``(.)_+``
+the positive part,
+
+``u(s) = sum_j d_j H(s - s_j) + k_j (s - s_j)_+``.
+
+Each quantity is drawn independently per joint and per rail from its :class:`Tolerance`:
+``"uniform"`` on ``[-limit, +limit]``, or ``"normal"`` with ``sigma = limit / 3`` clipped to
+``[-limit, +limit]`` (the limit read as a 3-sigma tolerance).  Numbers come from NumPy's
+``Generator(PCG64(SeedSequence(seed, spawn_key=(batch,))))``: the same seed and batch size give
+the same rails on every machine and in every process, whichever batch runs where.
+
+The engine
+----------
+The rail is linear in ``(d, k)``, so every case is a linear combination of ``K = 2 rails x
+n_joints x 2`` basis inputs (a unit step or a unit kink at one joint of one rail) and, the model
+and the initial state (``"rest"`` or ``"static"``) being linear, its response is the same
+combination of the ``K`` basis responses (:class:`sim.batch.Basis`, computed once per speed
+with the exact solver's discretisation).  A case then costs one row of a matrix product,
+``2 N K`` flops, plus ``2 N`` comparisons for the peak-to-peak.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import numpy as np
+
+from elevib.sim.batch import Basis
+from elevib.sim.excitation import SampledProfile
+from elevib.sim.params import Parameters
+from elevib.sim.rails import Rails, survey_inputs
+from elevib.sim.run import LIMIT, Settings, case_system, initial_state, metric
+from elevib.sim.solver import sample_input, time_grid
+
+__all__ = [
+    "LIMITS",
+    "RailSpec",
+    "Study",
+    "Tolerance",
+    "random_coefficients",
+    "study_basis",
+    "run_batch",
+    "task",
+    "wilson_interval",
+]
+
+#: The limits a study reports the probability of exceeding [m/s^2]: GB/T 10058-2009's maximum
+#: peak-to-peak horizontal acceleration of the car (the limit the paper uses).
+LIMITS: dict[str, float] = {"GB/T 10058-2009 horizontal": LIMIT}
+DISTRIBUTIONS = ("uniform", "normal")
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    """A tolerance on one joint quantity.
+
+    Attributes
+    ----------
+    limit : float
+        Tolerance (half-width) in SI units (m for a step, m/m for a kink); 0 switches it off.
+    distribution : {"uniform", "normal"}
+        ``"uniform"`` on ``[-limit, limit]``; ``"normal"``: ``sigma = limit / 3`` clipped there.
+    """
+
+    limit: float
+    distribution: str = "uniform"
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.limit) and self.limit >= 0):
+            raise ValueError(f"tolerance limit = {self.limit!r}: must be a finite number >= 0")
+        if self.distribution not in DISTRIBUTIONS:
+            raise ValueError(
+                f"distribution = {self.distribution!r}: must be one of {', '.join(DISTRIBUTIONS)}"
+            )
+
+    def draw(self, rng: np.random.Generator, shape: tuple[int, ...]) -> np.ndarray:
+        """Samples of the quantity (SI)."""
+        if self.distribution == "uniform":
+            return rng.uniform(-self.limit, self.limit, shape)
+        return np.clip(rng.normal(0.0, self.limit / 3.0, shape), -self.limit, self.limit)
+
+
+@dataclass(frozen=True)
+class RailSpec:
+    """How random rails are made.
+
+    Attributes
+    ----------
+    step : Tolerance
+        Joint step [m].  Default ``+-0.5 mm`` uniform: an assumption of this project (half the
+        paper's reference amplitude ``H``), not a standard's value.
+    kink : Tolerance
+        Joint kink [m/m].  Default 0 (off).
+    section : float or None
+        Section length [m]; ``None``: the bracket spacing ``delta_l`` of the parameters.
+    offset : float or None
+        Distance [m] from the start position of the bottom shoes to the first joint; ``None``:
+        half a section (no joint at a shoe at ``t = 0``).
+    """
+
+    step: Tolerance = field(default_factory=lambda: Tolerance(0.5e-3))
+    kink: Tolerance = field(default_factory=lambda: Tolerance(0.0))
+    section: float | None = None
+    offset: float | None = None
+
+
+@dataclass(frozen=True)
+class Study:
+    """Everything that fixes a tolerance study's numbers (hashable: workers cache its basis).
+
+    Attributes
+    ----------
+    params : Parameters
+    settings : Settings
+        ``initial_state`` must be ``"rest"`` or ``"static"`` (linear in the rail).
+    spec : RailSpec
+    cases : int
+    seed : int
+    batch : int
+        Cases per batch: the unit of work, of seeding and of the files written.
+    """
+
+    params: Parameters
+    settings: Settings
+    spec: RailSpec
+    cases: int
+    seed: int
+    batch: int = 2000
+
+    def __post_init__(self) -> None:
+        if self.settings.initial_state not in ("rest", "static"):
+            raise ValueError(
+                f"initial_state = {self.settings.initial_state!r}: a study needs 'rest' or "
+                "'static' (linear in the rail)"
+            )
+        if not (isinstance(self.cases, int) and self.cases >= 1):
+            raise ValueError(f"cases = {self.cases!r}: must be an integer >= 1")
+        if not (isinstance(self.batch, int) and self.batch >= 1):
+            raise ValueError(f"batch = {self.batch!r}: must be an integer >= 1")
+        if not (isinstance(self.seed, int) and self.seed >= 0):
+            raise ValueError(f"seed = {self.seed!r}: must be an integer >= 0")
+
+    @property
+    def n_batches(self) -> int:
+        """Number of batches."""
+        return -(-self.cases // self.batch)
+
+    def batch_size(self, b: int) -> int:
+        """Cases in batch ``b``."""
+        return min(self.batch, self.cases - b * self.batch)
+
+    def joints(self) -> np.ndarray:
+        """Joint positions [m] the shoes pass in the record (bottom shoes start at 0)."""
+        p = self.params
+        dl = self.spec.section or p.delta_l
+        off = dl / 2 if self.spec.offset is None else self.spec.offset
+        end = p.v0 * self.settings.duration + p.L
+        n = int(math.floor((end - off) / dl)) + 1 if end > off else 0
+        s = off + dl * np.arange(n)
+        return s[(s > 0) & (s < end)]
+
+
+def _unit_rails(study: Study, joints: np.ndarray) -> list[Rails]:
+    """The ``K`` basis rails: for each rail, each joint: unit step, then unit kink."""
+    end = study.params.v0 * study.settings.duration + study.params.L + 1.0
+    flat = SampledProfile(np.array([0.0, end]), np.zeros(2))
+    out = []
+    for side in (0, 1):
+        for s in joints:
+            step = SampledProfile(np.array([0.0, s, s, end]), np.array([0.0, 0.0, 1.0, 1.0]))
+            kink = SampledProfile(np.array([0.0, s, end]), np.array([0.0, 0.0, end - s]))
+            for prof in (step, kink):
+                pair = (prof, flat) if side == 0 else (flat, prof)
+                out.append(Rails(*pair, "up", 0.0))
+    return out
+
+
+@lru_cache(maxsize=8)
+def study_basis(study: Study) -> Basis:
+    """The basis responses of a study (cached per process: each worker builds it once)."""
+    p, s = study.params, study.settings
+    t = time_grid(s.duration, s.fs)
+    system = case_system(p, s)
+    inputs, x0 = [], []
+    for rails in _unit_rails(study, study.joints()):
+        u = survey_inputs(rails, p, s.duration, s.fs)
+        inputs.append(sample_input(u, t))
+        x0.append(initial_state(system, u, p, "stepped", s))
+    return Basis.build(system, inputs, t, x0=np.array(x0))
+
+
+def random_coefficients(study: Study, b: int) -> np.ndarray:
+    """The rail coefficients of batch ``b``, shape ``(cases in b, K)``, in basis order."""
+    rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence(study.seed, spawn_key=(b,))))
+    n, nj = study.batch_size(b), study.joints().size
+    steps = study.spec.step.draw(rng, (n, 2, nj))
+    kinks = study.spec.kink.draw(rng, (n, 2, nj))
+    return np.stack((steps, kinks), axis=-1).reshape(n, 4 * nj)
+
+
+def run_batch(study: Study, b: int) -> np.ndarray:
+    """The metric [m/s^2] of every case of batch ``b`` (a pure function of its arguments)."""
+    basis = study_basis(study)
+    c = random_coefficients(study, b)
+    s = study.settings
+    if s.metric == "literal" and s.weighting == "none":
+        return basis.peak_to_peak(c, skip=int(round(s.skip * s.fs)))
+    return basis.reduce(c, lambda y: np.array([metric(r, s) for r in y]))
+
+
+def task(study: Study, b: int) -> tuple[int, np.ndarray]:
+    """``(b, run_batch(study, b))``: the unit of work sent to a process or a Dask worker."""
+    return b, run_batch(study, b)
+
+
+def wilson_interval(k: int, n: int, z: float = 1.959963984540054) -> tuple[float, float]:
+    """Wilson score interval of a binomial proportion ``k / n`` (95 % for the default ``z``)."""
+    if n <= 0:
+        return (0.0, 1.0)
+    p = k / n
+    den = 1 + z * z / n
+    center = (p + z * z / (2 * n)) / den
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / den
+    # At k = 0 (k = n) the lower (upper) end is 0 (1) exactly: center = half in exact arithmetic.
+    lo = 0.0 if k == 0 else max(0.0, center - half)
+    hi = 1.0 if k == n else min(1.0, center + half)
+    return (lo, hi)

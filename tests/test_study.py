@@ -1,0 +1,145 @@
+"""Tolerance studies: random rails, superposition against direct runs, seeds, resume, Dask."""
+
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from elevib.sim.excitation import SampledProfile
+from elevib.sim.params import load_parameters
+from elevib.sim.rails import Rails, case_inputs
+from elevib.sim.run import Settings, metric, response
+from elevib.sim.study import (
+    RailSpec,
+    Study,
+    Tolerance,
+    random_coefficients,
+    run_batch,
+    wilson_interval,
+)
+
+P = load_parameters()
+S = Settings(duration=3.0, fs=400.0)
+SPEC = RailSpec(step=Tolerance(0.8e-3), kink=Tolerance(0.3e-3, "normal"))
+
+
+def _rail(joints, steps, kinks, end):
+    """The random rail of sim.study written out directly as a profile (independent of the basis)."""
+
+    def above(x):
+        return sum(d + k * (x - s) for s, d, k in zip(joints, steps, kinks, strict=True) if s <= x)
+
+    pos, val = [0.0], [0.0]
+    for s, d in zip(joints, steps, strict=True):
+        pos += [s, s]  # a joint: the value below it, then above it
+        val += [above(s) - d, above(s)]
+    return SampledProfile(np.array(pos + [end]), np.array(val + [above(end)]))
+
+
+@pytest.mark.parametrize("state", ["rest", "static"])
+def test_each_case_equals_its_rail_simulated_directly(state):
+    s = S.with_(initial_state=state)
+    study = Study(P.replace(v0=3.3), s, SPEC, cases=5, seed=7, batch=5)
+    got = run_batch(study, 0)
+    c = random_coefficients(study, 0).reshape(5, 2, -1, 2)
+    joints = study.joints()
+    end = study.params.v0 * s.duration + study.params.L + 1.0
+    for i in range(5):
+        left = _rail(joints, c[i, 0, :, 0], c[i, 0, :, 1], end)
+        right = _rail(joints, c[i, 1, :, 0], c[i, 1, :, 1], end)
+        rails = Rails(left, right, "up", 0.0)
+        y = response(study.params, settings=s, inputs=case_inputs(rails, study.params, s))["a_h"]
+        assert got[i] == pytest.approx(metric(y, s), rel=1e-9)
+
+
+def test_seeds_batches_and_tolerances():
+    study = Study(P, S, SPEC, cases=7, seed=11, batch=3)
+    assert study.n_batches == 3 and [study.batch_size(b) for b in range(3)] == [3, 3, 1]
+    a = random_coefficients(study, 1)
+    # A batch's rails depend on (seed, batch index) only: not on what ran before it.
+    assert np.array_equal(a, random_coefficients(study, 1))
+    assert not np.array_equal(a, random_coefficients(Study(P, S, SPEC, 7, 12, 3), 1))
+    steps, kinks = a.reshape(3, 2, -1, 2)[..., 0], a.reshape(3, 2, -1, 2)[..., 1]
+    assert np.all(np.abs(steps) <= 0.8e-3) and np.all(np.abs(kinks) <= 0.3e-3)
+    # Joints every delta_l from half a section on, up to the top shoe's last position.
+    j = study.joints()
+    assert j[0] == pytest.approx(P.delta_l / 2) and np.allclose(np.diff(j), P.delta_l)
+    assert j[-1] < P.v0 * S.duration + P.L <= j[-1] + P.delta_l
+    with pytest.raises(ValueError, match="rest"):
+        Study(P, S.with_(initial_state="periodic"), SPEC, 1, 0)
+
+
+def test_wilson_interval():
+    z = 1.959963984540054
+    lo, hi = wilson_interval(0, 10)
+    assert lo == 0.0 and hi == pytest.approx(z * z / (10 + z * z), rel=1e-12)
+    lo, hi = wilson_interval(50, 100)
+    half = z * math.sqrt(0.25 / 100 + z * z / 40000) / (1 + z * z / 100)
+    assert (lo, hi) == pytest.approx((0.5 - half, 0.5 + half), rel=1e-12)
+
+
+def _cli(*args):
+    return subprocess.run(
+        [sys.executable, "-m", "elevib.reports.cli", *args],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+
+
+def test_cli_json_resume_and_bad_input(tmp_path):
+    out = tmp_path / "st"
+    base = ("study", "tolerance", "--duration", "2", "--fs", "200", "--batch", "40")
+    base += (
+        "--cases",
+        "100",
+        "--seed",
+        "5",
+        "--step-mm",
+        "1.5",
+        "--workers",
+        "1",
+        "--out",
+        str(out),
+        "--json",
+    )
+    r = _cli(*base)
+    assert r.returncode == 0, r.stderr
+    first = json.loads(r.stdout)
+    assert first["cases"] == 100 and first["cases_computed"] == 100
+    name = "GB/T 10058-2009 horizontal"
+    p = first["exceed_probability"][name]
+    lo, hi = first["ci95"][name]
+    assert lo <= p <= hi and first["cases_per_s"] > 0
+    per_case = np.loadtxt(out / "cases.csv", delimiter=",", skiprows=1)[:, 1]
+    assert p == pytest.approx(np.mean(per_case > 0.2), abs=1e-12)
+    # An interrupted study: one batch lost; --resume computes only that batch, same numbers.
+    (out / "batches" / "b0000001.npy").unlink()
+    again = json.loads(_cli(*base, "--resume").stdout)
+    assert again["cases_computed"] == 40 and again["exceed_probability"] == {name: p}
+    assert np.array_equal(np.loadtxt(out / "cases.csv", delimiter=",", skiprows=1)[:, 1], per_case)
+    other = _cli(*base[:-1], "--seed", "6", "--resume", "--json")
+    assert other.returncode == 2 and "different study" in other.stderr
+    bad = _cli("study", "tolerance", "--cases", "0", "--out", str(tmp_path / "x"))
+    assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "--cases" in bad.stderr
+
+
+def test_local_processes_and_a_dask_local_cluster_give_identical_numbers(tmp_path):
+    pytest.importorskip("distributed")
+    from elevib.reports.cmd_study import run_study
+
+    study = Study(P, Settings(duration=2.0, fs=200.0), SPEC, cases=90, seed=3, batch=30)
+    here = run_study(study, tmp_path / "here", "local", 1)
+    pool = run_study(study, tmp_path / "pool", "local", 2)
+    dask = run_study(study, tmp_path / "dask", "dask", 2)
+    for other in (pool, dask):
+        assert other["exceed_probability"] == here["exceed_probability"]
+    csv = [(tmp_path / d / "cases.csv").read_bytes() for d in ("here", "pool", "dask")]
+    assert csv[0] == csv[1] == csv[2]  # same bytes: bit-identical metrics, written alike
+    for b in range(study.n_batches):
+        f = f"b{b:07d}.npy"
+        arrays = [np.load(tmp_path / d / "batches" / f) for d in ("here", "pool", "dask")]
+        assert np.array_equal(arrays[0], arrays[1]) and np.array_equal(arrays[0], arrays[2])
