@@ -158,6 +158,81 @@ def bench_sweeps() -> dict:
     }
 
 
+_BATCH_CODE = r"""
+import json, sys, time
+import numpy as np
+from elevib.sim import _alloc
+_alloc.tune()
+from elevib.sim.params import load_parameters
+from elevib.sim.run import Settings, case_inputs, case_system
+from elevib.sim.solver import simulate, time_grid
+from elevib.sim.batch import simulate_batch
+from elevib.sim.study import RailSpec, Study, Tolerance, run_batch, study_basis
+
+def best(f, repeat=3):
+    b, c = float("inf"), float("inf")
+    for _ in range(repeat):
+        t0, c0 = time.perf_counter(), time.process_time()
+        f()
+        b, c = min(b, time.perf_counter() - t0), min(c, time.process_time() - c0)
+    return b, c
+
+p, s = load_parameters(), Settings()
+study = Study(p, s, RailSpec(kink=Tolerance(0.1e-3)), cases=4000, seed=1, batch=4000)
+t0 = time.perf_counter()
+basis = study_basis(study)
+basis_s = time.perf_counter() - t0
+K, N = basis.size, basis.y.shape[1]
+wall, cpu = best(lambda: run_batch(study, 0))
+# One core's matrix-product rate on this machine, same operand shapes (the attainable peak).
+a, b = np.random.default_rng(0).standard_normal((2, 512, K)), basis.y
+gemm, _ = best(lambda: a[0] @ b, 5)
+sys_ = case_system(p, s)
+inputs = [case_inputs(p.replace(v0=v), "stepped", "unilateral", 1e-3, s)[1]
+          for v in np.linspace(3.25, 5.0, 32)]
+t = time_grid(s.duration, s.fs)
+gen, gen_cpu = best(lambda: simulate_batch(sys_, inputs, t))
+one, _ = best(lambda: [simulate(sys_, u, t, outputs="a_h", final_state=False, engine="lfilter")
+                       for u in inputs[:8]])
+from elevib.sim.batch import modal_plan
+n = modal_plan(sys_, t[1] - t[0]).n_modes
+print(json.dumps({
+    "basis_size": K, "samples": N, "basis_build_s": basis_s,
+    "superposition_cases_per_s": study.cases / wall,
+    "superposition_cases_per_cpu_s": study.cases / cpu,
+    "superposition_flops_per_case": 2 * N * K + 2 * N,
+    "superposition_gflop_s": study.cases * (2 * N * K + 2 * N) / wall / 1e9,
+    "gemm_peak_gflop_s": 2 * 512 * K * N / gemm / 1e9,
+    "recurrence_modes": n,
+    "recurrence_cases_per_s": len(inputs) / gen,
+    "recurrence_cases_per_cpu_s": len(inputs) / gen_cpu,
+    "recurrence_flops_per_case": (8 * n * 4 + 3 * n + 4 * n + n + 8) * N,
+    "single_case_solver_cases_per_s": 8 / one,
+}))
+"""
+
+
+def bench_batch() -> dict:
+    """The batched engine on one core (BLAS pinned to one thread, in a fresh process).
+
+    * superposition (:class:`sim.batch.Basis`, the tolerance study): 20 s at 1 kHz, random
+      rails with steps and kinks at every joint; flops a case ``2 N K + 2 N``; the attainable
+      rate is the measured one-core matrix-product rate for the same shapes;
+    * recurrences (:func:`sim.batch.simulate_batch`): 32 stepped rails at different speeds (knots
+      between samples), against the single-case solver on the same inputs.
+    """
+    import json
+
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
+    out = subprocess.run(
+        [PY, "-c", _BATCH_CODE], cwd=ROOT, check=True, capture_output=True, text=True, env=env
+    ).stdout
+    r = json.loads(out.strip().splitlines()[-1])
+    r["superposition_fraction_of_gemm_peak"] = r["superposition_gflop_s"] / r["gemm_peak_gflop_s"]
+    r["target_cases_per_s"] = 5000
+    return r
+
+
 def bench_cli() -> dict:
     """``elevib simulate ... --json`` from process start to printed JSON."""
     exe = str(Path(PY).with_name("elevib"))
@@ -207,6 +282,7 @@ TARGETS = {
     "derivation": (bench_derivation, 2.0),
     "solvers": (bench_solvers, None),
     "sweeps": (bench_sweeps, 2.0),
+    "batch": (bench_batch, None),
     "cli": (bench_cli, 0.5),
     "report": (bench_report, None),
 }
@@ -254,6 +330,23 @@ def _print_table(r: dict) -> None:
             f"| sweeps of Figs. 10-14 ({w['responses']} responses) | {w['time_s']:.2f} s"
             f" ({w['per_response_ms']:.2f} ms each; {w['time_with_import_s']:.2f} s "
             "with the scipy.signal import) | < 2 s |"
+        )
+    if "batch" in r:
+        b = r["batch"]
+        lines.append(
+            f"| study engine (superposition, K = {b['basis_size']}), 20 s @ 1 kHz, one core | "
+            f"{b['superposition_cases_per_s']:.0f} cases/s "
+            f"({b['superposition_cases_per_cpu_s']:.0f} per CPU-s); "
+            f"{b['superposition_flops_per_case'] / 1e6:.2f} Mflop a case = "
+            f"{b['superposition_gflop_s']:.1f} Gflop/s, "
+            f"{100 * b['superposition_fraction_of_gemm_peak']:.0f} % of the one-core GEMM rate "
+            f"{b['gemm_peak_gflop_s']:.1f} Gflop/s | >= 5000 cases/s |"
+        )
+        lines.append(
+            f"| batched recurrences ({b['recurrence_modes']} modes), distinct rails | "
+            f"{b['recurrence_cases_per_s']:.0f} cases/s "
+            f"({b['recurrence_flops_per_case'] / 1e6:.2f} Mflop a case); single-case solver "
+            f"{b['single_case_solver_cases_per_s']:.0f} cases/s | |"
         )
     if "cli" in r:
         c = r["cli"]["elevib_simulate_s"]
