@@ -74,6 +74,97 @@ def register(add) -> None:
     t.add_argument("--resume", action="store_true", help="continue the study in --out")
     t.add_argument("--json", action="store_true", help="print JSON")
 
+    a = sub.add_parser(
+        "allowable",
+        help="allowable joint-step tolerance against speed (the installer's chart)",
+        description="The largest joint-step tolerance for which the probability of exceeding "
+        "the GB/T 10058 limit stays below --risk, at each speed, from one Monte Carlo run at "
+        "1 mm per speed (the response is linear in the tolerance); writes allowable.json, "
+        "allowable.csv and allowable.png/.svg.",
+        epilog="examples:\n  elevib study allowable --speeds 1,2,2.5,3,4,5,6 --cases 2000 --json",
+        formatter_class=p.formatter_class,
+    )
+    a.add_argument("--speeds", default="1,1.5,2,2.5,3,3.5,4,5,6", help="speeds [m/s], a,b,c")
+    a.add_argument("--cases", type=int, default=2000, help="random rails per speed (2000)")
+    a.add_argument("--seed", type=int, default=0, help="seed (0)")
+    a.add_argument("--risk", type=_float_in("--risk", 0.0, 1.0, lo_open=True), default=0.05)
+    a.add_argument("--tolerance-distribution", choices=("uniform", "normal"), default="uniform")
+    _common(a)
+    a.add_argument("--out", type=Path, default=Path("build/study-allowable"), help="folder")
+    a.add_argument("--json", action="store_true", help="print JSON")
+
+
+def _speeds(text: str):
+    import numpy as np
+
+    try:
+        v = np.array([float(x) for x in text.split(",")])
+    except ValueError:
+        raise UsageError(f"--speeds = {text!r}: must be numbers separated by commas") from None
+    if v.size == 0 or not np.all(np.isfinite(v)) or np.any(v <= 0) or np.any(v > 20):
+        raise UsageError(f"--speeds = {text!r}: each must be in (0, 20] m/s")
+    return v
+
+
+def cmd_allowable(args) -> int:
+    """``elevib study allowable``."""
+    from elevib.reports.cli import _finite, _params, _settings
+    from elevib.reports.io import clean, write_csv, write_json
+    from elevib.sim.study import allowable_step
+
+    speeds = _speeds(args.speeds)
+    if not 10 <= args.cases <= 10_000_000:
+        raise UsageError(f"--cases = {args.cases}: must be in [10, 10000000]")
+    if args.seed < 0:
+        raise UsageError(f"--seed = {args.seed}: must be an integer >= 0")
+    p, s = _params(args.params, args.velocity), _settings(args)
+    r = allowable_step(p, s, speeds, args.cases, args.seed, args.risk, args.tolerance_distribution)
+    out = args.out
+    write_json(out / "allowable.json", r)
+    write_csv(
+        out / "allowable.csv",
+        {
+            "speed_m_s": r["speed_m_s"],
+            "allowable_step_mm": r["allowable_step_mm"],
+            "ci95_low_mm": [c[0] for c in r["ci95_mm"]],
+            "ci95_high_mm": [c[1] for c in r["ci95_mm"]],
+        },
+    )
+    _allowable_figure(r, out / "allowable")
+    if args.json:
+        print(json.dumps(_finite(clean({**r, "out": str(out)})), indent=1, sort_keys=True))
+    else:
+        print(f"allowable joint step for P(exceed {r['limit_m_s2']:.2f} m/s^2) <= {args.risk:g}:")
+        for v, t, (lo, hi) in zip(
+            r["speed_m_s"], r["allowable_step_mm"], r["ci95_mm"], strict=True
+        ):
+            print(f"  {v:5.2f} m/s: {t:.3f} mm (95 % interval {lo:.3f}-{hi:.3f})")
+    return 0
+
+
+def _allowable_figure(r: dict, stem: Path) -> None:
+    import matplotlib
+
+    from elevib.reports import figures as fg
+
+    with matplotlib.rc_context(fg.STYLE):
+        fig = fg._figure()
+        ax = fig.add_subplot()
+        lo = [c[0] for c in r["ci95_mm"]]
+        hi = [c[1] for c in r["ci95_mm"]]
+        ax.fill_between(r["speed_m_s"], lo, hi, alpha=0.3, label="95 % interval")
+        ax.plot(r["speed_m_s"], r["allowable_step_mm"], "o-", label="allowable joint step")
+        ax.set_xlabel("running velocity v0 [m/s]")
+        ax.set_ylabel("joint-step tolerance ± [mm]")
+        ax.set_title(
+            f"P(max peak-to-peak > {r['limit_m_s2']:.2f} m/s²) ≤ {r['risk']:g}, "
+            f"{r['cases_per_speed']} random rails per speed"
+        )
+        ax.set_ylim(bottom=0)
+        ax.legend(loc="best")
+        fg._freeze_layout(fig)
+    fg.write_figure(fig, stem)
+
 
 def _study(args):
     from elevib.reports.cli import _params, _settings
@@ -315,4 +406,9 @@ def cmd_study(args) -> int:
     return 0
 
 
-COMMANDS = {"study": cmd_study}
+def cmd_dispatch(args) -> int:
+    """``elevib study STUDY``."""
+    return {"tolerance": cmd_study, "allowable": cmd_allowable}[args.study](args)
+
+
+COMMANDS = {"study": cmd_dispatch}

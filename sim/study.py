@@ -43,6 +43,8 @@ from elevib.sim.solver import sample_input, time_grid
 
 __all__ = [
     "LIMITS",
+    "allowable_step",
+    "quantile_interval",
     "RailSpec",
     "Study",
     "Tolerance",
@@ -234,3 +236,73 @@ def wilson_interval(k: int, n: int, z: float = 1.959963984540054) -> tuple[float
     lo = 0.0 if k == 0 else max(0.0, center - half)
     hi = 1.0 if k == n else min(1.0, center + half)
     return (lo, hi)
+
+
+def quantile_interval(x: np.ndarray, q: float, level: float = 0.95) -> tuple[float, float, float]:
+    """Empirical ``q``-quantile of ``x`` and its distribution-free confidence interval.
+
+    The quantile is the order statistic ``x_(ceil(q n))``; the interval ``[x_(r), x_(s)]`` has
+    ranks from the binomial distribution of the number of samples below the true quantile
+    (``r = F^-1((1 - level)/2)``, ``s = F^-1((1 + level)/2) + 1``, clipped to ``[1, n]``).
+    """
+    from scipy.stats import binom
+
+    xs = np.sort(np.asarray(x, dtype=float))
+    n = xs.size
+    k = min(max(math.ceil(q * n), 1), n)
+    r = int(min(max(binom.ppf((1 - level) / 2, n, q), 1), n))
+    s = int(min(max(binom.ppf((1 + level) / 2, n, q) + 1, 1), n))
+    return float(xs[k - 1]), float(xs[r - 1]), float(xs[s - 1])
+
+
+def allowable_step(
+    params: Parameters,
+    settings: Settings,
+    speeds: np.ndarray,
+    cases: int,
+    seed: int,
+    risk: float = 0.05,
+    distribution: str = "uniform",
+    tolerances_mm: np.ndarray | None = None,
+    limit: float = LIMIT,
+) -> dict:
+    """The largest joint-step tolerance [mm] at each speed for ``P(exceed limit) <= risk``.
+
+    With steps only (no kinks), a rail drawn with tolerance ``T`` is ``T / 1 mm`` times the same
+    draw at 1 mm, and the model is linear, so each case's metric is ``T`` times its metric at
+    1 mm (the metrics of :data:`sim.run.METRICS` are positively homogeneous).  One run at 1 mm
+    per speed therefore gives the whole curve ``P(exceed | T) = P(m_1mm > limit / T)`` and the
+    allowable tolerance ``limit / q_(1-risk)(m_1mm)`` with the interval of that quantile
+    (:func:`quantile_interval`).
+
+    Returns
+    -------
+    dict
+        ``speed_m_s``, ``allowable_step_mm``, ``ci95_mm`` ([lo, hi] per speed),
+        ``tolerances_mm`` and ``exceed_probability`` (per speed, per tolerance), ``risk``.
+    """
+    if not 0 < risk < 1:
+        raise ValueError(f"risk = {risk!r}: must be in (0, 1)")
+    tol = np.round(np.arange(0.05, 2.0001, 0.05), 10) if tolerances_mm is None else tolerances_mm
+    spec = RailSpec(step=Tolerance(1e-3, distribution), kink=Tolerance(0.0))
+    allow, ci, curves = [], [], []
+    for v in speeds:
+        study = Study(params.replace(v0=float(v)), settings, spec, cases, seed, batch=cases)
+        m1 = run_batch(study, 0)
+        q, lo, hi = quantile_interval(m1, 1.0 - risk)
+        allow.append(limit / q)
+        ci.append([limit / hi, limit / lo])
+        curves.append([float(np.mean(m1 * t > limit)) for t in tol])
+    return {
+        "speed_m_s": np.asarray(speeds, dtype=float),
+        "allowable_step_mm": np.array(allow),
+        "ci95_mm": ci,
+        "ci_method": "order-statistic (binomial) interval of the quantile, 95 %",
+        "tolerances_mm": tol,
+        "exceed_probability": curves,
+        "risk": risk,
+        "limit_m_s2": limit,
+        "cases_per_speed": cases,
+        "seed": seed,
+        "distribution": distribution,
+    }

@@ -143,3 +143,36 @@ def test_local_processes_and_a_dask_local_cluster_give_identical_numbers(tmp_pat
         f = f"b{b:07d}.npy"
         arrays = [np.load(tmp_path / d / "batches" / f) for d in ("here", "pool", "dask")]
         assert np.array_equal(arrays[0], arrays[1]) and np.array_equal(arrays[0], arrays[2])
+
+
+def test_allowable_step_scales_one_run_at_1mm():
+    from elevib.sim.study import allowable_step, quantile_interval
+
+    s = Settings(duration=3.0, fs=300.0)
+    one = Study(P, s, RailSpec(step=Tolerance(1e-3)), cases=200, seed=4, batch=200)
+    m1 = run_batch(one, 0)
+    # The metric is T times its value at 1 mm: a direct run at T = 0.37 mm agrees case by case.
+    direct = run_batch(Study(P, s, RailSpec(step=Tolerance(0.37e-3)), 200, 4, 200), 0)
+    np.testing.assert_allclose(direct, 0.37 * m1, rtol=1e-9)
+    r = allowable_step(P, s, np.array([P.v0]), 200, 4, risk=0.1, tolerances_mm=np.array([0.37]))
+    q = np.sort(m1)[179]  # ceil(0.9 * 200) = 180th order statistic
+    assert r["allowable_step_mm"][0] == pytest.approx(0.2 / q, rel=1e-12)
+    assert r["exceed_probability"][0][0] == pytest.approx(np.mean(direct > 0.2), abs=1e-12)
+    lo, hi = r["ci95_mm"][0]
+    assert lo <= r["allowable_step_mm"][0] <= hi
+    x = np.arange(1.0, 101.0)
+    est, a, b = quantile_interval(x, 0.5)
+    assert est == 50.0 and a < 50.0 < b
+
+
+def test_cli_allowable_writes_json_csv_and_figure(tmp_path, capsys):
+    from elevib.reports.cli import main
+
+    args = ["study", "allowable", "--speeds", "2,3", "--cases", "40", "--duration", "2"]
+    assert main([*args, "--fs", "200", "--out", str(tmp_path), "--json"]) == 0
+    res = json.loads(capsys.readouterr().out)
+    assert res["speed_m_s"] == [2.0, 3.0] and len(res["allowable_step_mm"]) == 2
+    for name in ("allowable.json", "allowable.csv", "allowable.png", "allowable.svg"):
+        assert (tmp_path / name).stat().st_size > 0
+    assert main(["study", "allowable", "--speeds", "2,-1", "--out", str(tmp_path)]) == 2
+    assert "--speeds" in capsys.readouterr().err
