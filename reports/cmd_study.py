@@ -265,7 +265,7 @@ def execute(study, out: Path, todo: list[int], mode: str, n: int | None, done) -
 
     if not todo:
         return
-    if mode == "local" and (n or 1) == 1:
+    if mode == "local" and ((n or 1) == 1 or len(todo) == 1):  # no process to start for one
         for b in todo:
             done(*task(study, b))
         return
