@@ -461,4 +461,8 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # ``python -m elevib.reports.cli`` runs this file as ``__main__``, a second copy of the module:
+    # hand over to the imported one, whose exception classes the subcommand modules raise.
+    from elevib.reports.cli import main as _imported_main
+
+    sys.exit(_imported_main())
