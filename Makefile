@@ -49,7 +49,7 @@ help: ## List the targets
 
 LOCK   := requirements.lock
 # The extras the lock resolves (and .venv installs): everything the repo's own targets use.
-LOCK_EXTRAS := dev
+LOCK_EXTRAS := dev control
 
 # .venv installs exactly the lock (versions and hashes), then elevib itself without dependencies.
 $(STAMP): pyproject.toml $(LOCK)

@@ -3,7 +3,9 @@
 Keys: ``coordinates`` (order of P), ``inputs``, ``parameters`` (order of every generated
 function), ``symbolic`` {M, R, K, Ku, Cu, A, B, C, D, E: matrices as lists of rows of SymPy
 strings}, ``numeric`` {same names: values at the parameter file's values in SI units, with the
-acceleration output at the centroid, h = 0}, ``parameter_values`` (SI), ``outputs``, ``states``.
+acceleration output at height ``h`` [m], default 0: the centroid}, ``parameter_values`` (SI),
+``outputs``, ``states``, ``version`` (of the layout, :data:`SCHEMA_VERSION`).  The layout is
+documented by the JSON Schema ``reports/model.schema.json`` (:func:`schema`).
 The numeric values are evaluated from the symbolic matrices with SymPy (not with the generated
 kernels), so the file is also an independent check of :mod:`sim._kernels`.
 """
@@ -21,13 +23,24 @@ from elevib.derivation.model import COORDINATE_NAMES, INPUT_NAMES, PARAMETERS, h
 from elevib.derivation.state_space import OUTPUT_NAMES, STATE_NAMES, state_space
 from elevib.reports.io import write_json
 
+#: Version of the layout of model.json; ``model.schema.json`` documents it.
+SCHEMA_VERSION = "1.0.0"
 
-def export(params_file: str | None = None) -> dict:
-    """The model as a JSON-ready dict (see the module docstring)."""
+
+def schema() -> dict:
+    """The JSON Schema of model.json (``reports/model.schema.json``)."""
+    import json
+    from importlib.resources import files
+
+    return json.loads(files("elevib.reports").joinpath("model.schema.json").read_text("utf-8"))
+
+
+def export(params_file: str | None = None, height: float = 0.0) -> dict:
+    """The model as a JSON-ready dict (see the module docstring); ``height`` is ``h`` [m]."""
     from elevib.sim.params import load_parameters
 
     p = load_parameters(params_file)
-    values = dict(zip(PARAMETERS, p.kernel_args(), strict=True)) | {h: 0.0}
+    values = dict(zip(PARAMETERS, p.kernel_args(), strict=True)) | {h: float(height)}
     lm = linear_matrices().as_dict()
     ss = state_space()
     mats = lm | {"A": ss.A, "B": ss.B, "C": ss.C, "D": ss.D, "E": ss.E}
@@ -38,6 +51,7 @@ def export(params_file: str | None = None) -> dict:
         for k, m in mats.items()
     }
     return {
+        "version": SCHEMA_VERSION,
         "coordinates": list(COORDINATE_NAMES),
         "inputs": list(INPUT_NAMES),
         "states": list(STATE_NAMES),
