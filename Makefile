@@ -40,7 +40,7 @@ FIG_DATA   := $(filter-out $(OUT)/data/table1.json $(OUT)/data/hypotheses.json \
                 $(OUT)/data/printed.json,$(DATA))
 
 # ---- make help ------------------------------------------------------------------------------
-.PHONY: help venv lock test lint audit codegen report model bench check-html readme-figure clean
+.PHONY: help venv lock test lint audit codegen report model export bench check-html readme-figure clean
 
 help: ## List the targets
 	@echo "elevib - make targets (PARAMS=file.toml builds the report for your own elevator)"
@@ -87,6 +87,17 @@ model: build/model.json ## Export the derived model (symbolic + Table 1 values) 
 
 build/model.json: $(DERIVATION) reports/model_export.py reports/io.py $(SIM) | $(STAMP)
 	$(PY) -m elevib.reports.model_export --out $@
+
+# ---- the model for other tools: python-control / scipy, MATLAB / Octave, LaTeX, MathML ---------
+EXPORT_DIR := $(if $(strip $(PARAMS)),build/export-$(basename $(notdir $(PARAMS))),build/export)
+EXPORT     := $(EXPORT_DIR)/elevib_model.py
+
+export: $(EXPORT) ## The model for python-control, MATLAB/Octave, LaTeX, MathML -> build/export/
+
+$(EXPORT): $(DERIVATION) reports/export.py reports/export_text.py reports/cmd_export.py \
+           reports/model_export.py reports/model.schema.json reports/io.py $(SIM) \
+           $(PARAMS_DEP) | $(STAMP)
+	$(BIN)/elevib -q export --format all --out $(EXPORT_DIR) $(PARAMS_ARG)
 
 # ---- the report -------------------------------------------------------------------------------
 report: $(OUT)/report.html $(OUT)/report.md build/model.json ## Build the report -> build/report/

@@ -274,6 +274,7 @@ def test_octave_script_matches_elevib(exported, stepped, tmp_path):
         f"elevib_no_plot = true; run('{script}');"
         f"dlmwrite('{tmp_path}/y.csv', demo_y, 'precision', '%.17g');"
         f"dlmwrite('{tmp_path}/check.csv', elevib_check_error, 'precision', '%.17g');"
+        f"dlmwrite('{tmp_path}/ss.csv', [exist('sys', 'var'), numel(pkg('list', 'control'))]);"
         f"clear all; elevib_skip_demo = true; run('{changed}');"
         f"dlmwrite('{tmp_path}/abcd.csv', [A, B; C, D], 'precision', '%.17g');",
         tmp_path,
@@ -286,6 +287,8 @@ def test_octave_script_matches_elevib(exported, stepped, tmp_path):
     for name in ("a_h", "x", "theta", "F1"):
         assert _rel(y[r.names.index(name)], r[name]) < 1e-6, name
     assert float(np.loadtxt(tmp_path / "check.csv")) < 1e-12
+    has_sys, has_control = np.loadtxt(tmp_path / "ss.csv", delimiter=",")
+    assert has_sys == (1 if has_control else 0)  # the ss objects whenever the package is there
     # The matrices are expressions of the parameters: a changed k2 gives elevib's system.
     abcd = np.loadtxt(tmp_path / "abcd.csv", delimiter=",")
     ref = LinearSystem.from_parameters(load_parameters().replace(k2=90e3))
