@@ -104,7 +104,7 @@ if exist('OCTAVE_VERSION', 'builtin')
   catch
   end
 end
-if exist('ss') == 2 || exist('ss') == 3 || exist('ss') == 5 || exist('ss') == 6
+if any(exist('ss') == [2, 3, 5, 6, 8])   % a function or a class
   sys = ss(A, B, C, D, 'statename', state_names, 'inputname', input_names, ...
            'outputname', output_names);
   rate_names = [input_names, strcat(input_names, '_dot')];
