@@ -41,19 +41,10 @@ def built(data_dir, tmp_path_factory) -> Path:
     return out / "figures"
 
 
-def test_names_match_cli():
-    assert list(fg.FIGURES) == [
-        "fig6",
-        "fig8",
-        "fig9",
-        "fig10",
-        "fig11",
-        "fig12",
-        "fig13",
-        "fig14",
-        "modes",
-        "frf",
-    ]
+def test_names_match_the_vocabulary():
+    from elevib.reports import vocabulary
+
+    assert tuple(fg.FIGURES) == vocabulary.FIGURE_NAMES
 
 
 @pytest.mark.parametrize("name", list(fg.FIGURES))
