@@ -40,7 +40,8 @@ FIG_DATA   := $(filter-out $(OUT)/data/table1.json $(OUT)/data/hypotheses.json \
                 $(OUT)/data/printed.json,$(DATA))
 
 # ---- make help ------------------------------------------------------------------------------
-.PHONY: help venv lock test lint audit codegen report model bench check-html readme-figure clean
+.PHONY: help venv lock lock-course course-venv course test lint audit codegen report model bench \
+        check-html readme-figure clean
 
 help: ## List the targets
 	@echo "elevib - make targets (PARAMS=file.toml builds the report for your own elevator)"
@@ -64,6 +65,22 @@ lock: $(STAMP) ## Re-resolve requirements.lock (Python 3.11, Linux, hashes) on p
 	$(BIN)/uv pip compile pyproject.toml $(LOCK_EXTRAS:%=--extra %) --python-version 3.11 \
 	  --python-platform linux --generate-hashes --no-emit-package elevib --quiet \
 	  --custom-compile-command 'make lock' -o $(LOCK)
+
+# The course (Jupyter pieces, the `course` extra) installs from a second lock: the main lock's pins
+# plus the course extra, resolved with the main lock as constraint so both agree.
+COURSE_LOCK  := requirements-course.lock
+COURSE_STAMP := $(VENV)/.course-stamp
+
+lock-course: $(STAMP) ## Re-resolve requirements-course.lock (main lock's pins + the course extra)
+	$(BIN)/uv pip compile pyproject.toml $(LOCK_EXTRAS:%=--extra %) --extra course \
+	  --constraint $(LOCK) --python-version 3.11 --python-platform linux --generate-hashes \
+	  --no-emit-package elevib --quiet --custom-compile-command 'make lock-course' -o $(COURSE_LOCK)
+
+$(COURSE_STAMP): $(STAMP) $(COURSE_LOCK)
+	$(PY) -m pip install -q --require-hashes -r $(COURSE_LOCK)
+	@touch $@
+
+course-venv: $(COURSE_STAMP) ## Install the course extra into .venv (from requirements-course.lock)
 
 test: $(STAMP) ## Lint, format check and the whole test suite
 	$(BIN)/ruff check .
@@ -118,6 +135,16 @@ readme-figure: build/report/figures/fig10.png ## Refresh the small figure the RE
 
 check-html: $(OUT)/report.html ## Open the HTML report in headless Chromium, offline, and check it
 	$(PY) -m elevib.reports.check_html $(OUT)/report.html --screenshot build/report-screenshot.png
+
+# ---- the course ---------------------------------------------------------------------------------
+COURSE_SRC := $(wildcard templates/course/*.md templates/course/*.css)
+
+course: build/course/course.pdf ## Build the course: executed lessons -> build/course/ (HTML, PDF)
+	@echo "course: build/course/index.html and build/course/course.pdf"
+
+build/course/course.pdf: $(COURSE_SRC) $(DERIVATION) $(SIM) reports/course.py \
+                         reports/lessons.py reports/drawings.py | $(COURSE_STAMP)
+	$(PY) -m elevib.reports.course --out build/course
 
 # ---- speed (measured, never asserted in tests) ------------------------------------------------
 bench: $(STAMP) ## Time derivation+audit, the solvers, the sweeps, the CLI and the report

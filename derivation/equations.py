@@ -21,7 +21,6 @@ from functools import cache
 import sympy as sp
 
 from elevib.derivation.model import (
-    COORDINATES,
     Model,
     build_model,
     elongation,
@@ -30,7 +29,6 @@ from elevib.derivation.model import (
     qd,
     qdd,
     t,
-    to_symbols,
     u,
     ud,
 )
@@ -95,34 +93,40 @@ def energies(model: Model | None = None) -> Energies:
 
 
 @cache
-def lagrange_equations() -> tuple[sp.Expr, ...]:
+def lagrange_equations(model: Model | None = None) -> tuple[sp.Expr, ...]:
     """Lagrange's equations with Rayleigh dissipation, one per coordinate, in plain symbols.
+
+    Parameters
+    ----------
+    model : Model, optional
+        Any model built by :func:`derivation.model.build` (default: the 6-DOF model).
 
     Returns
     -------
     tuple of sympy.Expr
         ``d/dt(dL/dq_dot_j) - dL/dq_j + dD/dq_dot_j`` for ``j`` in ``P``; each is zero on a motion.
     """
-    en = energies()
+    model = model or build_model()
+    en = energies(model)
     L = en.T - en.V
     eqs = []
-    for qj in COORDINATES:
+    for qj in model.coordinates:
         qjd = qj.diff(t)
         eq = L.diff(qjd).diff(t) - L.diff(qj) + en.D.diff(qjd)
-        eqs.append(sp.expand(to_symbols(eq)))
+        eqs.append(sp.expand(model.to_symbols(eq)))
     return tuple(eqs)
 
 
 @cache
-def dalembert_equations() -> tuple[sp.Expr, ...]:
+def dalembert_equations(model: Model | None = None) -> tuple[sp.Expr, ...]:
     """Force and moment balances of each body (D'Alembert), in plain symbols.
 
     For each body: ``sum(F . N.x) - m a_G . N.x = 0`` for the translation and, for the cabin,
     ``sum((r x F) . n) - J alpha . n = 0`` about the rotation axis ``n = -N.y`` of ``theta``.
     The returned expressions are the negatives (inertia minus applied), the same sign convention
-    as :func:`lagrange_equations`.
+    as :func:`lagrange_equations`; one per coordinate, body by body (translation, then rotation).
     """
-    model = build_model()
+    model = model or build_model()
     N = model.frame
     forces: dict[str, list] = {b.name: [] for b in model.bodies}  # (point, force vector)
     for e in model.elements:
@@ -134,7 +138,7 @@ def dalembert_equations() -> tuple[sp.Expr, ...]:
         if e.body_b is not None:
             forces[e.body_b].append((e.b, -f_on_a))
 
-    eqs: dict[str, sp.Expr] = {}
+    eqs: dict[str, sp.Expr] = {}  # in body order: translation, then rotation
     for b in model.bodies:
         a_G = b.position.acc(N)
         fx = sum((f.dot(N.x) for _p, f in forces[b.name]), sp.S.Zero)
@@ -146,38 +150,43 @@ def dalembert_equations() -> tuple[sp.Expr, ...]:
             )
             alpha = b.frame.ang_acc_in(N).dot(axis)
             eqs[b.name + " rotation"] = b.inertia * alpha - moment
-    order = ["cabin", "cabin rotation", "roller 1", "roller 2", "roller 3", "roller 4"]
-    return tuple(sp.expand(to_symbols(eqs[k])) for k in order)
+    return tuple(sp.expand(model.to_symbols(e)) for e in eqs.values())
 
 
-def linearize(eqs: tuple[sp.Expr, ...]) -> LinearModel:
+def linearize(eqs: tuple[sp.Expr, ...], model: Model | None = None) -> LinearModel:
     """Linearize equations about the equilibrium and read off the five matrices.
 
     ``M = dE/dP''``, ``R = dE/dP'``, ``K = dE/dP``, ``Ku = -dE/du``, ``Cu = -dE/du'``, all
-    evaluated at the equilibrium (every coordinate, rate and input zero).
+    evaluated at the equilibrium (every coordinate, rate and input zero), in the coordinates and
+    inputs of ``model`` (default: the 6-DOF model).
     """
     E = sp.Matrix(eqs)
-    at0 = equilibrium()
+    if model is None:
+        at0, (q_, qd_, qdd_, u_, ud_) = equilibrium(), (q, qd, qdd, u, ud)
+    else:
+        at0, (q_, qd_, qdd_, u_, ud_) = model.equilibrium(), model.symbols()
 
     def jac(v: sp.Matrix) -> sp.Matrix:
         return E.jacobian(v).subs(at0).applyfunc(sp.factor_terms)
 
-    return LinearModel(M=jac(qdd), R=jac(qd), K=jac(q), Ku=-jac(u), Cu=-jac(ud))
+    return LinearModel(M=jac(qdd_), R=jac(qd_), K=jac(q_), Ku=-jac(u_), Cu=-jac(ud_))
 
 
 @cache
-def linear_matrices(method: str = "lagrange") -> LinearModel:
+def linear_matrices(method: str = "lagrange", model: Model | None = None) -> LinearModel:
     """The matrices of Eq. (2) from one of the two derivations.
 
     Parameters
     ----------
     method : {"lagrange", "dalembert"}
         Which derivation to linearize.
+    model : Model, optional
+        Any model built by :func:`derivation.model.build` (default: the 6-DOF model).
     """
     if method == "lagrange":
-        return linearize(lagrange_equations())
+        return linearize(lagrange_equations(model), model)
     if method == "dalembert":
-        return linearize(dalembert_equations())
+        return linearize(dalembert_equations(model), model)
     raise ValueError(f"method must be 'lagrange' or 'dalembert', got {method!r}")
 
 

@@ -118,12 +118,20 @@ class Element:
 
 @dataclass(frozen=True)
 class Model:
-    """The model: frames, bodies and elements, with the substitutions used by every view."""
+    """The model: frames, bodies and elements, with the substitutions used by every view.
+
+    ``coordinates`` and ``inputs`` are the time functions of the generalized coordinates and of
+    the prescribed rail displacements, in the order of every matrix; they default to those of
+    the 6-DOF model (:data:`COORDINATES`, :data:`INPUTS`).
+    """
 
     frame: ReferenceFrame
     origin: Point
     bodies: tuple[Body, ...]
     elements: tuple[Element, ...]
+    coordinates: tuple[sp.Function, ...] = COORDINATES
+    inputs: tuple[sp.Function, ...] = INPUTS
+    name: str = "6-DOF"
 
     def body(self, name: str) -> Body:
         """Return the body called ``name``."""
@@ -131,6 +139,250 @@ class Model:
             if b.name == name:
                 return b
         raise KeyError(name)
+
+    @property
+    def coordinate_names(self) -> tuple[str, ...]:
+        """Names of the coordinates (``"x"``, ``"theta"``, ...)."""
+        return tuple(_name(f) for f in self.coordinates)
+
+    @property
+    def input_names(self) -> tuple[str, ...]:
+        """Names of the inputs (``"u1"``, ...)."""
+        return tuple(_name(f) for f in self.inputs)
+
+    def symbols(self) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix, sp.Matrix, sp.Matrix]:
+        """Plain symbols ``q, qd, qdd, u, ud`` of this model (``x``, ``x_dot``, ``x_ddot``, ...).
+
+        For the 6-DOF model they are the module's :data:`q`, :data:`qd`, :data:`qdd`, :data:`u`,
+        :data:`ud` (SymPy symbols are equal when name and assumptions are).
+        """
+        return _plain_symbols(self.coordinate_names, self.input_names)
+
+    def to_symbols(self, expr: sp.Expr) -> sp.Expr:
+        """:func:`to_symbols` for this model's coordinates and inputs."""
+        return expr.xreplace(_symbol_map(self.coordinates, self.inputs))
+
+    def equilibrium(self) -> dict[sp.Symbol, int]:
+        """Everything zero: the equilibrium about which the model is linearized."""
+        return {s: 0 for m in self.symbols() for s in m}
+
+
+def _name(f: sp.Function) -> str:
+    return f.func.__name__
+
+
+@cache
+def _plain_symbols(coords: tuple[str, ...], inputs: tuple[str, ...]):
+    def vec(names):
+        return sp.Matrix([sp.Symbol(n, real=True) for n in names])
+
+    return (
+        vec(coords),
+        vec(f"{c}_dot" for c in coords),
+        vec(f"{c}_ddot" for c in coords),
+        vec(inputs),
+        vec(f"{i}_dot" for i in inputs),
+    )
+
+
+@cache
+def _symbol_map(coords: tuple, inputs: tuple) -> dict:
+    q_, qd_, qdd_, u_, ud_ = _plain_symbols(tuple(map(_name, coords)), tuple(map(_name, inputs)))
+    return {
+        **{f.diff(t, 2): qdd_[i] for i, f in enumerate(coords)},
+        **{f.diff(t): qd_[i] for i, f in enumerate(coords)},
+        **{f.diff(t): ud_[i] for i, f in enumerate(inputs)},
+        **{f: q_[i] for i, f in enumerate(coords)},
+        **{f: u_[i] for i, f in enumerate(inputs)},
+    }
+
+
+# --- model descriptions: bodies, elements, attachments -> Model ---------------------------------
+
+
+@dataclass(frozen=True)
+class BodySpec:
+    """A body to build: a particle moving along ``N.x`` or a rigid body that also rotates.
+
+    Attributes
+    ----------
+    name : str
+    mass, inertia : sympy.Expr
+        ``inertia`` is about the centroid's y axis (ignored for a particle).
+    x : str
+        Name of the horizontal coordinate of the centroid.
+    theta : str or None
+        Name of the rotation coordinate (``None``: a particle).  The body frame is rotated about
+        ``N.y`` by ``-theta``, so a point at height ``+z`` moves by ``-z sin(theta)``.
+    """
+
+    name: str
+    mass: sp.Expr
+    x: str
+    inertia: sp.Expr = sp.S.Zero
+    theta: str | None = None
+
+
+@dataclass(frozen=True)
+class Attachment:
+    """One end of an element: a point of a body at height ``arm`` above its centroid, or a rail.
+
+    ``Attachment("cabin", l1)`` is the top-shoe point of the cabin; ``Attachment(rail="u1")`` is
+    the rail surface whose horizontal position is the prescribed input ``u1(t)``.
+    """
+
+    body: str | None = None
+    arm: sp.Expr = sp.S.Zero
+    rail: str | None = None
+
+
+@dataclass(frozen=True)
+class ElementSpec:
+    """A spring or damper (``kind``) of coefficient ``coefficient`` between ends ``a`` and ``b``."""
+
+    name: str
+    kind: str
+    coefficient: sp.Expr
+    a: Attachment
+    b: Attachment
+
+
+@dataclass(frozen=True)
+class Description:
+    """A model as data: its bodies and the elements between their attachment points."""
+
+    name: str
+    bodies: tuple[BodySpec, ...]
+    elements: tuple[ElementSpec, ...]
+
+
+def build(description: Description) -> Model:
+    """Build the :class:`Model` of a :class:`Description` (frames, points, velocities).
+
+    Coordinates are ordered body by body (translation, then rotation); inputs in the order the
+    rails first appear among the elements.
+
+    Examples
+    --------
+    >>> m = build(one_dof_description())
+    >>> m.coordinate_names, m.input_names
+    (('x',), ('u',))
+    """
+    N = ReferenceFrame("N")
+    origin = Point("O")
+    origin.set_vel(N, 0)
+    bodies: dict[str, Body] = {}
+    coords: list[sp.Function] = []
+    for spec in description.bodies:
+        xb = dynamicsymbols(spec.x)
+        G = origin.locatenew(f"G_{spec.name}", xb * N.x)
+        G.set_vel(N, G.pos_from(origin).dt(N))
+        coords.append(xb)
+        frame = None
+        if spec.theta is not None:
+            th = dynamicsymbols(spec.theta)
+            frame = N.orientnew(f"C_{spec.x}", "Axis", (-th, N.y))
+            coords.append(th)
+        inertia = spec.inertia if frame is not None else sp.S.Zero
+        bodies[spec.name] = Body(spec.name, spec.mass, inertia, G, frame)
+
+    rails: dict[str, Point] = {}
+    inputs: list[sp.Function] = []
+
+    def point(att: Attachment, label: str) -> Point:
+        if att.body is None:
+            if att.rail not in rails:
+                ui = dynamicsymbols(att.rail)
+                inputs.append(ui)
+                r = origin.locatenew(f"S_{att.rail}", ui * N.x)
+                r.set_vel(N, r.pos_from(origin).dt(N))
+                rails[att.rail] = r
+            return rails[att.rail]
+        b = bodies[att.body]
+        if att.arm == 0:
+            return b.position
+        if b.frame is None:
+            raise ValueError(f"{label}: a particle ({att.body}) has no arm")
+        p = b.position.locatenew(f"A_{label}", att.arm * b.frame.z)
+        p.v2pt_theory(b.position, N, b.frame)
+        return p
+
+    elements = tuple(
+        Element(
+            e.name,
+            e.kind,
+            e.coefficient,
+            point(e.a, e.name),
+            point(e.b, e.name),
+            e.a.body,
+            e.b.body,
+        )
+        for e in description.elements
+    )
+    return Model(
+        N,
+        origin,
+        tuple(bodies.values()),
+        elements,
+        tuple(coords),
+        tuple(inputs),
+        description.name,
+    )
+
+
+def six_dof_description() -> Description:
+    """Fig. 2 of the paper: the cabin (x, theta) and four rollers, each roller tied to its rail
+    by the tyre (``k1``, ``c1``) and to the cabin by the guide shoe (``k2``, ``c2``)."""
+    bodies = [BodySpec("cabin", m0, "x", J, "theta")]
+    elements: list[ElementSpec] = []
+    for i in range(1, 5):
+        level, _side = SHOES[i]
+        arm = l1 if level == "top" else -l2
+        roller, rail = Attachment(f"roller {i}"), Attachment(rail=f"u{i}")
+        shoe = Attachment("cabin", arm)
+        bodies.append(BodySpec(f"roller {i}", m1, f"x{i}"))
+        elements += [
+            ElementSpec(f"k1 roller {i}", "spring", k1, roller, rail),
+            ElementSpec(f"c1 roller {i}", "damper", c1, roller, rail),
+            ElementSpec(f"k2 shoe {i}", "spring", k2, roller, shoe),
+            ElementSpec(f"c2 shoe {i}", "damper", c2, roller, shoe),
+        ]
+    return Description("6-DOF", tuple(bodies), tuple(elements))
+
+
+#: Parameters of the smaller models of the course: the 1-DOF mass ``m`` on ``k``, ``c``; the
+#: series stiffness ``ks = k1 k2 / (k1 + k2)`` of one shoe and its damper ``cs`` (2-DOF).
+m, k, c = sp.symbols("m k c", positive=True)
+ks, cs = sp.symbols("k_s c_s", positive=True)
+
+
+def one_dof_description() -> Description:
+    """A mass ``m`` on a spring ``k`` and a damper ``c`` to a base that moves by ``u(t)``."""
+    base = Attachment(rail="u")
+    mass = Attachment("mass")
+    return Description(
+        "1-DOF",
+        (BodySpec("mass", m, "x"),),
+        (
+            ElementSpec("k", "spring", k, mass, base),
+            ElementSpec("c", "damper", c, mass, base),
+        ),
+    )
+
+
+def two_dof_description(damped: bool = False) -> Description:
+    """The cabin alone (sway ``x``, rock ``theta``) on four shoes, each a spring ``ks`` (roller
+    tyre and shoe spring in series, the rollers' mass neglected) and, if ``damped``, a damper
+    ``cs``, between the rail ``u_i`` and the cabin at ``+l1`` (shoes 1, 3) or ``-l2`` (2, 4)."""
+    elements: list[ElementSpec] = []
+    for i in range(1, 5):
+        level, _side = SHOES[i]
+        shoe = Attachment("cabin", l1 if level == "top" else -l2)
+        rail = Attachment(rail=f"u{i}")
+        elements.append(ElementSpec(f"ks shoe {i}", "spring", ks, shoe, rail))
+        if damped:
+            elements.append(ElementSpec(f"cs shoe {i}", "damper", cs, shoe, rail))
+    return Description("2-DOF", (BodySpec("cabin", m0, "x", J, "theta"),), tuple(elements))
 
 
 @cache
@@ -142,33 +394,7 @@ def build_model() -> Model:
     Model
         Four rollers and the cabin, joined by eight springs and eight dampers.
     """
-    N = ReferenceFrame("N")
-    origin = Point("O")
-    origin.set_vel(N, 0)
-    C = N.orientnew("C", "Axis", (-theta, N.y))
-    G = origin.locatenew("G", x * N.x)
-    G.set_vel(N, G.pos_from(origin).dt(N))
-
-    bodies = [Body("cabin", m0, J, G, C)]
-    elements: list[Element] = []
-    rollers = (x1, x2, x3, x4)
-    for i, (xi, ui) in enumerate(zip(rollers, INPUTS, strict=True), start=1):
-        level, _side = SHOES[i]
-        arm = l1 if level == "top" else -l2
-        attach = G.locatenew(f"A{i}", arm * C.z)
-        attach.v2pt_theory(G, N, C)
-        roller = origin.locatenew(f"R{i}", xi * N.x)
-        roller.set_vel(N, roller.pos_from(origin).dt(N))
-        rail = origin.locatenew(f"S{i}", ui * N.x)
-        rail.set_vel(N, rail.pos_from(origin).dt(N))
-        bodies.append(Body(f"roller {i}", m1, sp.S.Zero, roller, None))
-        elements += [
-            Element(f"k1 roller {i}", "spring", k1, roller, rail, f"roller {i}", None),
-            Element(f"c1 roller {i}", "damper", c1, roller, rail, f"roller {i}", None),
-            Element(f"k2 shoe {i}", "spring", k2, roller, attach, f"roller {i}", "cabin"),
-            Element(f"c2 shoe {i}", "damper", c2, roller, attach, f"roller {i}", "cabin"),
-        ]
-    return Model(N, origin, tuple(bodies), tuple(elements))
+    return build(six_dof_description())
 
 
 def elongation(model: Model, element: Element) -> sp.Expr:

@@ -1,0 +1,1 @@
+"""Lesson notebooks of the course (jupytext Markdown), built by ``make course``."""
