@@ -217,8 +217,15 @@ def compute_fig11(p: Parameters, s: Settings) -> dict:
     Keys: ``velocity``, ``pp``, ``frequency_hz`` (v0 / spatial period of the stepped model used),
     ``frequency_text_hz`` (v0 / delta_l, the mapping Sec. 3.3's numbers fit), ``period_m``,
     ``trend``, ``crossing_velocity`` (first upward crossing of the limit, null if none; equal to
-    the first velocity if already above), ``above_at_start``.
+    the first velocity if already above), ``above_at_start``, ``harmonic_peaks``: each peak of
+    prominence >= 5 % of the curve's maximum explained by the rail harmonic of largest steady
+    response there (:func:`sim.harmonics.explain_peaks`: ``velocity``, ``pp``, ``prominence``,
+    ``n``, ``fundamental_hz``, ``harmonic_hz`` = n v0 / period, ``mode``, ``mode_hz``,
+    ``mismatch`` = harmonic_hz / mode_hz - 1, ``share``, ``resonance_velocity``).
     """
+    from elevib.sim.harmonics import explain_peaks
+    from elevib.sim.modal import modes
+
     v = sweep_array(
         "velocity",
         VELOCITIES,
@@ -239,6 +246,16 @@ def compute_fig11(p: Parameters, s: Settings) -> dict:
         "crossing_velocity": _crossing(v, VELOCITIES),
         "above_at_start": bool(v[0] >= LIMIT),
         "extrema": local_extrema(VELOCITIES, v),
+        "harmonic_peaks": explain_peaks(
+            p,
+            VELOCITIES,
+            v,
+            {m.name: m.f_natural for m in modes(p) if m.name.startswith("cabin")},
+            period=s.period,
+            distribution=DISTRIBUTION,
+            h=s.height,
+            lead=s.lead,
+        ),
     }
 
 
@@ -352,8 +369,13 @@ def compute_modes(p: Parameters, s: Settings) -> dict:
 def compute_frf(p: Parameters, s: Settings) -> dict:
     """Rail displacement -> cabin acceleration at ``settings.height`` for a harmonic rail.
 
-    Keys: ``frequency_hz``, per distribution ``magnitude`` [(m/s^2)/m] and ``phase_deg``,
-    ``excitation_hz`` {model: v0 / printed period}.
+    Keys: ``frequency_hz``, per distribution ``magnitude`` [(m/s^2)/m], ``phase_deg``
+    (unwrapped, against the rail at the lagging shoes) and ``phase_centered_deg`` (wrapped to
+    [-180, 180), against the rail at mid-span between top and bottom shoes: the pure delay
+    ``centre_delay_s`` = t0 / 2 = L / (2 v0) removed), ``excitation_hz`` {model: v0 / printed
+    period}, ``notch_spacing_hz`` (v0 / L), ``notch_predicted_hz`` ((k + 1/2) v0 / L below 20 Hz:
+    where a rail wave reaches top and bottom shoes in antiphase, the unilateral notches),
+    ``notch_found_hz`` (local minima of the unilateral magnitude below 20 Hz).
     """
     from elevib.sim.modal import frequency_response
 
@@ -362,9 +384,26 @@ def compute_frf(p: Parameters, s: Settings) -> dict:
     out = {}
     for d in ("parallel", "unilateral"):
         H = frequency_response(p, f, d, output="a_h", h=s.height, lead=s.lead)
-        out[d] = {"magnitude": np.abs(H), "phase_deg": np.degrees(np.unwrap(np.angle(H)))}
+        centred = np.degrees(np.angle(H * np.exp(-1j * np.pi * f * p.t0)))
+        out[d] = {
+            "magnitude": np.abs(H),
+            "phase_deg": np.degrees(np.unwrap(np.angle(H))),
+            "phase_centered_deg": (centred + 180.0) % 360.0 - 180.0,
+        }
     exc = {ex: p.v0 / (DEFAULT_PERIODS[ex] * p.delta_l) for ex in EXCITATIONS}
-    return {"frequency_hz": f, "response": out, "excitation_hz": exc}
+    mag = out["unilateral"]["magnitude"]
+    i = np.arange(1, f.size - 1)
+    found = f[i[(mag[i] < mag[i - 1]) & (mag[i] <= mag[i + 1]) & (f[i] < 20.0)]]
+    k = np.arange(int(20.0 * p.t0 + 0.5))
+    return {
+        "frequency_hz": f,
+        "response": out,
+        "excitation_hz": exc,
+        "centre_delay_s": p.t0 / 2,
+        "notch_spacing_hz": 1 / p.t0,
+        "notch_predicted_hz": (k + 0.5) / p.t0,
+        "notch_found_hz": found,
+    }
 
 
 #: Each hypothesis: an id, a label, and what it changes (settings, parameters or distribution).

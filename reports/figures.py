@@ -673,7 +673,10 @@ def plot_frf(data_dir: Path) -> Figure:
     """Frequency response |H| and phase, rail displacement -> cabin acceleration.
 
     Reads ``frf.json`` and ``modes.json``.  Vertical markers: the fundamental excitation
-    frequency of each rail model at v0 (``excitation_hz``) and the two cabin modes.
+    frequency of each rail model at v0 (``excitation_hz``) and the two cabin modes.  The phase
+    is ``phase_centered_deg`` (against the rail at mid-span between the shoes, so the pure delay
+    of the shoe spacing is removed and it stays within +-180 deg); the top axis of the magnitude
+    marks the predicted notches of the wheelbase filter, ``notch_predicted_hz``.
     """
     d = read_json(data_dir / "frf.json")
     modes = read_json(data_dir / "modes.json")["modes"]
@@ -686,9 +689,11 @@ def plot_frf(data_dir: Path) -> Figure:
             continue
         c = DISTRIBUTION_COLORS[name]
         ax_m.loglog(f, r["magnitude"], color=c, lw=1.4, label=name)
+        phase = np.array(r.get("phase_centered_deg", r["phase_deg"]), dtype=float)
+        phase[1:][np.abs(np.diff(phase)) > 180.0] = np.nan  # no vertical line at a wrap
         ax_p.semilogx(
             f,
-            r["phase_deg"],
+            phase,
             color=c,
             lw=1.2,
             ls="-" if name == "parallel" else (0, (4, 3)),
@@ -745,11 +750,31 @@ def plot_frf(data_dir: Path) -> Figure:
             transform=ax_p.get_xaxis_transform(),
             color="0.3",
         )
+    if "notch_predicted_hz" in d:
+        notch = [x for x in d["notch_predicted_hz"] if x <= 10.0]
+        sec = ax_m.secondary_xaxis("top")
+        sec.set_xticks(notch, labels=[])
+        sec.tick_params(direction="in", length=5, color=DISTRIBUTION_COLORS["unilateral"])
+        ax_m.text(
+            0.02,
+            0.97,
+            "ticks on top: notches (k + ½) v₀/L of the\n"
+            f"shoe delay L/v₀ (every {d['notch_spacing_hz']:.2f} Hz)",
+            transform=ax_m.transAxes,
+            fontsize=8,
+            va="top",
+            color="0.3",
+        )
+    if "phase_centered_deg" in next(iter(d["response"].values())):
+        ax_p.set_ylim(-200, 200)
+        ax_p.set_yticks([-180, -90, 0, 90, 180])
+        ax_p.set_ylabel(f"phase [deg]\n(delay {d['centre_delay_s']:.2f} s removed)")
+    else:
+        ax_p.set_ylabel("phase [deg]")
     ax_m.set_ylabel("|H| [(m/s²)/m]")
-    ax_p.set_ylabel("phase [deg]")
     ax_p.set_xlabel("excitation frequency f [Hz]")
     ax_p.set_xlim(f[0], f[-1])
-    ax_m.legend(loc="upper left")
+    ax_m.legend(loc="lower right" if "notch_predicted_hz" in d else "upper left")
     ax_p.legend(
         handles=handles,
         loc="upper left",
