@@ -30,7 +30,7 @@ DERIVATION := $(wildcard derivation/*.py)
 SIM        := $(wildcard sim/*.py) sim/data/table1.toml
 TEMPLATES  := $(wildcard templates/*.j2)
 DATA_NAMES := table1 contact fig8 fig9 fig10 fig11 fig12 fig13 fig14 modes frf hypotheses printed
-FIG_NAMES  := fig6 fig8 fig9 fig10 fig11 fig12 fig13 fig14 modes frf
+FIG_NAMES  := fig6 fig8 fig9 fig10 fig11 fig12 fig13 fig14 modes frf model_sketch
 DATA       := $(DATA_NAMES:%=$(OUT)/data/%.json)
 FIGS       := $(FIG_NAMES:%=$(OUT)/figures/%.png)
 AUDIT      := build/tables/audit_equations.csv build/tables/audit_claims.csv
@@ -123,7 +123,8 @@ $(OUT)/results.json: $(DATA) $(OUT)/data/derivation.json $(AUDIT) reports/result
 
 # All figures in one process (importing matplotlib costs more than drawing one figure); they
 # are redrawn together when any of their data files or the plotting code changes.
-$(FIGS) $(FIGS:.png=.svg) &: $(FIG_DATA) reports/figures.py reports/io.py $(SIM) | $(STAMP)
+$(FIGS) $(FIGS:.png=.svg) &: $(FIG_DATA) reports/figures.py reports/drawings.py reports/io.py \
+                              $(SIM) | $(STAMP)
 	$(PY) -m elevib.reports.figures $(FIG_NAMES) --data $(OUT)/data --out $(OUT) > /dev/null
 
 $(OUT)/report.md $(OUT)/report.html &: $(OUT)/results.json $(FIGS) $(TEMPLATES) \

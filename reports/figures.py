@@ -12,7 +12,8 @@ Agg for raster output, fixed style (:data:`STYLE`: matplotlib's bundled DejaVu S
 paths in SVG, fixed SVG hash salt), fixed size and dpi, and no creator, date or software
 metadata, so the same data give the same bytes.  Files are written atomically.
 
-This is the only module of the project that imports matplotlib.
+This module and :mod:`reports.drawings` (the model sketch it draws) are the only ones that
+import matplotlib.
 """
 
 from __future__ import annotations
@@ -564,20 +565,21 @@ def _mode_title(m: dict) -> str:
     return f"{name}\n$f_n$ = {f} Hz, ζ = {m['zeta']:.3f}"
 
 
-def _draw_mode(ax, m: dict, l1: float, l2: float) -> None:
+def _draw_mode(ax, m: dict, l1: float, l2: float, amp: float | None = None) -> None:
     """Sketch one mode shape.
 
     The cabin is a box from ``-l2`` to ``+l1`` with a centre bar, each height ``z`` displaced
     by ``x - z theta``; rollers 1, 2 (left; top, bottom) and 3, 4 (right) sit between the
     cabin and the rails, displaced by ``x1..x4``.  All displacements share one scale; grey
-    outlines and hollow circles are the rest position, arrows show the motion.
+    outlines and hollow circles are the rest position, arrows show the motion.  ``amp`` fixes
+    the displacement that is drawn full size (default: the mode's largest), for animations.
     """
     x, th, *rollers = (float(v) for v in m["shape"])
     z_shoe = {1: l1, 2: -l2, 3: l1, 4: -l2}
     side = {1: -1, 2: -1, 3: 1, 4: 1}
     w, r_roll, r_rail, a_max = 0.40, 0.76, 1.04, 0.17  # sketch units: half-widths, amplitude
     cab = {z: x - z * th for z in (l1, -l2)}
-    amp = max(max(abs(v) for v in cab.values()), max(abs(v) for v in rollers))
+    amp = amp or max(max(abs(v) for v in cab.values()), max(abs(v) for v in rollers))
     s = a_max / amp if amp > 0 else 0.0
     zmin, zmax = -l2 - 0.5, l1 + 0.5
     arrow = {
@@ -786,6 +788,18 @@ def plot_frf(data_dir: Path) -> Figure:
     return fig
 
 
+@_styled
+def plot_model_sketch(data_dir: Path) -> Figure:
+    """The 6-DOF model drawn from the derived model (:func:`reports.drawings.model_sketch`).
+
+    Reads ``modes.json`` (for ``l1``, ``l2``).
+    """
+    from elevib.reports.drawings import model_sketch
+
+    d = read_json(data_dir / "modes.json")
+    return model_sketch(d["l1"], d["l2"])
+
+
 #: Figure name -> plot function.
 FIGURES: dict[str, Callable[[Path], Figure]] = {
     "fig6": plot_fig6,
@@ -798,6 +812,7 @@ FIGURES: dict[str, Callable[[Path], Figure]] = {
     "fig14": plot_fig14,
     "modes": plot_modes,
     "frf": plot_frf,
+    "model_sketch": plot_model_sketch,
 }
 
 
@@ -908,5 +923,6 @@ __all__ = [
     "plot_fig14",
     "plot_modes",
     "plot_frf",
+    "plot_model_sketch",
     "write_figure",
 ]

@@ -53,6 +53,7 @@ def test_names_match_cli():
         "fig14",
         "modes",
         "frf",
+        "model_sketch",
     ]
 
 
