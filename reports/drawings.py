@@ -368,7 +368,7 @@ def _png(fig: Figure, dpi: int | None = None) -> bytes:
     return buf.getvalue()
 
 
-def mode_animation(params=None, frames: int = 16) -> bytes:
+def mode_animation(params=None, frames: int = 12) -> bytes:
     """A looping GIF of the six mode shapes (cabin and rollers), deterministic bytes."""
     from PIL import Image
 
@@ -392,8 +392,11 @@ def mode_animation(params=None, frames: int = 16) -> bytes:
     for k in range(frames):
         phase = np.cos(2 * np.pi * k / frames)
         with matplotlib.rc_context(STYLE):
-            fig = Figure(figsize=(6.5, 5.2), dpi=80, layout="constrained")
+            fig = Figure(figsize=(6.5, 5.2), dpi=80)
             axes = fig.subplots(2, 3, sharey=True)
+            fig.subplots_adjust(
+                left=0.06, right=0.99, bottom=0.02, top=0.9, wspace=0.08, hspace=0.3
+            )
             for ax, m in zip(axes.flat, ms, strict=True):
                 x, th, *rol = m["shape"]
                 full = max(abs(x - p.l1 * th), abs(x + p.l2 * th), *map(abs, rol))
@@ -407,7 +410,7 @@ def mode_animation(params=None, frames: int = 16) -> bytes:
         format="GIF",
         save_all=True,
         append_images=images[1:],
-        duration=90,
+        duration=110,
         loop=0,
         optimize=False,
     )

@@ -34,11 +34,48 @@ def table1() -> Parameters:
     return load_parameters()
 
 
+def _pretty_name(name: str) -> str:
+    """``x1_ddot`` -> ``ẍ_1``, ``theta_dot`` -> ``θ̇``, ``k_s`` unchanged (for display only)."""
+    import re
+
+    marks = {"_ddot": "\u0308", "_dot": "\u0307"}
+    mark = ""
+    for suffix, m in marks.items():
+        if name.endswith(suffix):
+            name, mark = name[: -len(suffix)], m
+            break
+    if not mark:
+        return name
+    g = re.fullmatch(r"([A-Za-z]+?)(\d*)", name)
+    base, digits = (g.group(1), g.group(2)) if g else (name, "")
+    base = {"theta": "θ"}.get(base, base)
+    return base + mark + (f"_{digits}" if digits else "")
+
+
+def pretty(expr):
+    """``expr`` with rate symbols shown with dots (x_dot -> ẋ) and time functions as symbols."""
+    expr = sp.sympify(expr)
+    if hasattr(expr, "atoms"):
+        from sympy.core.function import AppliedUndef
+
+        funcs = {f: sp.Symbol(f.func.__name__, real=True) for f in expr.atoms(AppliedUndef)}
+        derivs = {
+            d: sp.Symbol(
+                _pretty_name(f"{d.expr.func.__name__}_{'d' * (d.derivative_count - 1)}dot")
+            )
+            for d in expr.atoms(sp.Derivative)
+            if isinstance(d.expr, AppliedUndef)
+        }
+        expr = expr.xreplace(derivs).xreplace(funcs)
+        expr = expr.xreplace({s: sp.Symbol(_pretty_name(s.name)) for s in expr.free_symbols})
+    return expr
+
+
 class Math:
     """A SymPy expression shown as MathML in the HTML export (and LaTeX in Jupyter)."""
 
     def __init__(self, expr, lhs: str | None = None) -> None:
-        self.expr, self.lhs = expr, lhs
+        self.expr, self.lhs = pretty(expr), lhs
 
     def _repr_html_(self) -> str:
         from sympy.printing.mathml import mathml
@@ -73,6 +110,7 @@ def one_dof_transfer() -> sp.Expr:
     return sp.simplify((lm.Cu[0] * s + lm.Ku[0]) / (lm.M[0] * s**2 + lm.R[0] * s + lm.K[0]))
 
 
+@cache
 def transmissibility_symbolic() -> sp.Expr:
     """``|X/U|`` at ``s = i w`` with ``w = r w_n``, ``c = 2 zeta m w_n``: the textbook curve."""
     r, z, wn = sp.symbols("r zeta omega_n", positive=True)
@@ -83,8 +121,12 @@ def transmissibility_symbolic() -> sp.Expr:
 
 def transmissibility(r, zeta) -> np.ndarray:
     """Displacement transmissibility ``|X/U|`` at frequency ratio ``r`` (Rao Eq. 3.68)."""
-    f = sp.lambdify(sp.symbols("r zeta", positive=True), transmissibility_symbolic(), "numpy")
-    return np.asarray(f(np.asarray(r, dtype=float), np.asarray(zeta, dtype=float)))
+    return np.asarray(_transmissibility_fn()(np.asarray(r, float), np.asarray(zeta, float)))
+
+
+@cache
+def _transmissibility_fn():
+    return sp.lambdify(sp.symbols("r zeta", positive=True), transmissibility_symbolic(), "numpy")
 
 
 def cabin_as_one_dof(p: Parameters | None = None) -> dict[str, float]:
@@ -154,9 +196,17 @@ def _values(p: Parameters) -> dict:
     }
 
 
+@cache
+def _lambdified(matrix: sp.ImmutableMatrix):
+    syms = (md.m0, md.J, md.m1, md.k1, md.k2, md.c1, md.c2, md.l1, md.l2, md.ks)
+    return syms, sp.lambdify(syms, matrix, "numpy")
+
+
 def numeric(matrix: sp.Matrix, p: Parameters | None = None) -> np.ndarray:
     """A symbolic matrix of the ladder at ``p`` (``ks`` from :func:`series_stiffness`)."""
-    return np.array(matrix.subs(_values(p or table1())), dtype=float)
+    syms, f = _lambdified(sp.ImmutableMatrix(matrix))
+    values = _values(p or table1())
+    return np.array(f(*(values[s] for s in syms)), dtype=float)
 
 
 def _modes(M: np.ndarray, K: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -342,7 +392,7 @@ def k2_for_sway(f_target: float, p: Parameters | None = None) -> dict[str, float
     (bisection on its exact coupled frequency), and the 6-DOF sway frequency with that ``k2``."""
     p = p or table1()
     lo, hi = 1e3, 1e7
-    for _ in range(200):
+    for _ in range(60):  # 1e4 range halved in log 60 times: far below print precision
         mid = np.sqrt(lo * hi)
         if two_dof_modes(p.replace(k2=mid))["f_hz"][0] < f_target:
             lo = mid
@@ -354,9 +404,11 @@ def k2_for_sway(f_target: float, p: Parameters | None = None) -> dict[str, float
 
 
 def design_table(p: Parameters | None = None) -> list[dict]:
-    """Cabin frequencies (2-DOF and 6-DOF) for each design knob at its range ends.
+    """The two cabin frequencies (2-DOF and 6-DOF, lower ``f1`` and higher ``f2``) for each
+    design knob at the ends of its range in the paper.
 
-    [{knob, value, f_sway_2dof, f_rock_2dof, f_sway_6dof, f_rock_6dof}]
+    (Lower/higher rather than sway/rock: near L = 3.2 m the two uncoupled frequencies cross and
+    both modes mix sway and rock.)  [{knob, value, f1_2dof, f2_2dof, f1_6dof, f2_6dof}]
     """
     p = p or table1()
     cases = [
@@ -370,15 +422,15 @@ def design_table(p: Parameters | None = None) -> list[dict]:
     rows = []
     for knob, value, q in cases:
         f2 = two_dof_modes(q)["f_hz"]
-        m6 = six_dof_cabin_modes(q)
+        f6 = sorted(m["f_undamped"] for m in six_dof_cabin_modes(q).values())
         rows.append(
             {
                 "knob": knob,
                 "value": value,
-                "f_sway_2dof": float(f2[0]),
-                "f_rock_2dof": float(f2[1]),
-                "f_sway_6dof": m6["cabin translation"]["f_undamped"],
-                "f_rock_6dof": m6["cabin rotation"]["f_undamped"],
+                "f1_2dof": float(f2[0]),
+                "f2_2dof": float(f2[1]),
+                "f1_6dof": f6[0],
+                "f2_6dof": f6[1],
             }
         )
     return rows
@@ -550,20 +602,19 @@ def ex07_1(p: Parameters | None = None) -> dict[str, float]:
 
 
 def ex07_2(p: Parameters | None = None) -> dict[str, float]:
-    """Rock frequency at L = 3.2 m and 5 m (proportional shoe positions)."""
+    """Both cabin frequencies (6-DOF) at L = 3.2 m and 5 m (proportional shoe positions)."""
     rows = {(r["knob"], r["value"]): r for r in design_table(p)}
     return {
-        "f_rock_L3.2": rows[("L [m]", 3.2)]["f_rock_6dof"],
-        "f_rock_L5.0": rows[("L [m]", 5.0)]["f_rock_6dof"],
+        f"{k}_L{v:.1f}": rows[("L [m]", v)][f"{k}_6dof"] for v in (3.2, 5.0) for k in ("f1", "f2")
     }
 
 
 def ex07_3(p: Parameters | None = None) -> dict[str, float]:
-    """Sway frequency empty and fully loaded."""
+    """Lower (sway) cabin frequency empty and fully loaded (6-DOF)."""
     rows = {(r["knob"], r["value"]): r for r in design_table(p)}
     return {
-        "f_sway_empty": rows[("load [kg]", 0.0)]["f_sway_6dof"],
-        "f_sway_full": rows[("load [kg]", 2000.0)]["f_sway_6dof"],
+        "f_sway_empty": rows[("load [kg]", 0.0)]["f1_6dof"],
+        "f_sway_full": rows[("load [kg]", 2000.0)]["f1_6dof"],
     }
 
 
@@ -589,7 +640,8 @@ def course_numbers(p: Parameters | None = None) -> dict:
     ``two_vs_six_relative`` [f1, f2]: 2-DOF / 6-DOF - 1.
     ``uncoupled_hz`` {sway, rock}: the uncoupled estimates.
     ``ks_N_per_mm``: series stiffness of one shoe.
-    ``roller_hz``: roller frequency sqrt((k1+k2)/m1)/2 pi; ``roller_over_cabin``: its ratio to f1.
+    ``roller_hz``: roller frequency sqrt((k1+k2)/m1)/2 pi.
+    ``roller_over_cabin``: its ratio to the sway frequency f1.
     ``one_dof`` {k_N_per_m, f_n_hz, zeta}: the cabin as one mass.
     ``notches_hz``: wheelbase-filter notches below 5 Hz at v0.
     ``harmonic_meetings``: [{n, mode, f_mode, v}] for the 10 m stepped profile in 3.25-5 m/s.
