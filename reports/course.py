@@ -220,7 +220,7 @@ def build(out: Path, only: list[str] | None = None, pdf: bool = True) -> dict[st
             try:
                 nb = execute(text, out, kernels)
             except Exception as exc:  # CellExecutionError and kernel failures
-                msg = str(exc).strip().splitlines()
+                msg = re.sub(r"\x1b\[[0-9;]*m", "", str(exc)).strip().splitlines()
                 raise RuntimeError(f"{stem}: a cell failed: {' | '.join(msg[-3:])}") from exc
             import nbformat
 

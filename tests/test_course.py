@@ -252,3 +252,20 @@ def test_notebook_body_writes_markdown_code_and_outputs():
     assert "&lt;a &amp; b&gt;" in body and "<a & b>" not in body
     assert 'src="data:image/png;base64,iVBORw0KGgo="' in body
     assert "secret" not in body
+
+
+def test_drawing_labels_come_from_the_derived_elongations():
+    from elevib.reports.drawings import _force_labels, _model_elements
+
+    lab = _force_labels()
+    x, th, x1 = md.q[0], md.q[1], md.q[2]
+    assert lab[("k2", 1)] == sp.latex(md.l1 * th - x + x1)  # shoe 1 at x - l1 theta (by hand)
+    assert lab[("k2", 2)] == sp.latex(-md.l2 * th - x + md.q[3])  # shoe 2 at x + l2 theta
+    assert lab[("k1", 1)] == sp.latex(x1 - md.u[0])
+    kinds = {(k, c, b) for k, c, b, _ in _model_elements()}
+    assert kinds == {
+        ("spring", "k1", "rail-roller"),
+        ("damper", "c1", "rail-roller"),
+        ("spring", "k2", "roller-cabin"),
+        ("damper", "c2", "roller-cabin"),
+    }
