@@ -269,3 +269,11 @@ def test_drawing_labels_come_from_the_derived_elongations():
         ("spring", "k2", "roller-cabin"),
         ("damper", "c2", "roller-cabin"),
     }
+
+
+def test_course_cli_rejects_an_unknown_lesson(tmp_path, capsys):
+    from elevib.reports import course
+
+    assert course.main(["--out", str(tmp_path / "c"), "--only", "99-nope"]) == 2
+    assert "99-nope: not a lesson" in capsys.readouterr().err
+    assert not (tmp_path / "c").exists()
