@@ -30,7 +30,7 @@ DERIVATION := $(wildcard derivation/*.py)
 SIM        := $(wildcard sim/*.py) sim/data/table1.toml
 TEMPLATES  := $(wildcard templates/*.j2)
 DATA_NAMES := table1 contact fig8 fig9 fig10 fig11 fig12 fig13 fig14 modes frf hypotheses printed
-FIG_NAMES  := fig6 fig8 fig9 fig10 fig11 fig12 fig13 fig14 modes frf
+FIG_NAMES  := fig6 fig8 fig9 fig10 fig11 fig12 fig13 fig14 modes frf model_sketch
 DATA       := $(DATA_NAMES:%=$(OUT)/data/%.json)
 FIGS       := $(FIG_NAMES:%=$(OUT)/figures/%.png)
 AUDIT      := build/tables/audit_equations.csv build/tables/audit_claims.csv
@@ -40,7 +40,8 @@ FIG_DATA   := $(filter-out $(OUT)/data/table1.json $(OUT)/data/hypotheses.json \
                 $(OUT)/data/printed.json,$(DATA))
 
 # ---- make help ------------------------------------------------------------------------------
-.PHONY: help venv lock test lint audit codegen report model export bench check-html readme-figure clean
+.PHONY: help venv lock lock-course course-venv course test lint audit codegen report model \
+        export bench check-html readme-figure clean
 
 help: ## List the targets
 	@echo "elevib - make targets (PARAMS=file.toml builds the report for your own elevator)"
@@ -64,6 +65,22 @@ lock: $(STAMP) ## Re-resolve requirements.lock (Python 3.11, Linux, hashes) on p
 	$(BIN)/uv pip compile pyproject.toml $(LOCK_EXTRAS:%=--extra %) --python-version 3.11 \
 	  --python-platform linux --generate-hashes --no-emit-package elevib --quiet \
 	  --custom-compile-command 'make lock' -o $(LOCK)
+
+# The course (Jupyter pieces, the `course` extra) installs from a second lock: the main lock's pins
+# plus the course extra, resolved with the main lock as constraint so both agree.
+COURSE_LOCK  := requirements-course.lock
+COURSE_STAMP := $(VENV)/.course-stamp
+
+lock-course: $(STAMP) ## Re-resolve requirements-course.lock (main lock's pins + the course extra)
+	$(BIN)/uv pip compile pyproject.toml $(LOCK_EXTRAS:%=--extra %) --extra course \
+	  --constraint $(LOCK) --python-version 3.11 --python-platform linux --generate-hashes \
+	  --no-emit-package elevib --quiet --custom-compile-command 'make lock-course' -o $(COURSE_LOCK)
+
+$(COURSE_STAMP): $(STAMP) $(COURSE_LOCK)
+	$(PY) -m pip install -q --require-hashes -r $(COURSE_LOCK)
+	@touch $@
+
+course-venv: $(COURSE_STAMP) ## Install the course extra into .venv (from requirements-course.lock)
 
 test: $(STAMP) ## Lint, format check and the whole test suite
 	$(BIN)/ruff check .
@@ -117,7 +134,8 @@ $(OUT)/results.json: $(DATA) $(OUT)/data/derivation.json $(AUDIT) reports/result
 
 # All figures in one process (importing matplotlib costs more than drawing one figure); they
 # are redrawn together when any of their data files or the plotting code changes.
-$(FIGS) $(FIGS:.png=.svg) &: $(FIG_DATA) reports/figures.py reports/io.py $(SIM) | $(STAMP)
+$(FIGS) $(FIGS:.png=.svg) &: $(FIG_DATA) reports/figures.py reports/drawings.py reports/io.py \
+                              $(SIM) | $(STAMP)
 	$(PY) -m elevib.reports.figures $(FIG_NAMES) --data $(OUT)/data --out $(OUT) > /dev/null
 
 $(OUT)/report.md $(OUT)/report.html &: $(OUT)/results.json $(FIGS) $(TEMPLATES) \
@@ -129,6 +147,16 @@ readme-figure: build/report/figures/fig10.png ## Refresh the small figure the RE
 
 check-html: $(OUT)/report.html ## Open the HTML report in headless Chromium, offline, and check it
 	$(PY) -m elevib.reports.check_html $(OUT)/report.html --screenshot build/report-screenshot.png
+
+# ---- the course ---------------------------------------------------------------------------------
+COURSE_SRC := $(wildcard templates/course/*.md templates/course/*.css)
+
+course: build/course/course.pdf ## Build the course: executed lessons -> build/course/ (HTML, PDF)
+	@echo "course: build/course/index.html and build/course/course.pdf"
+
+build/course/course.pdf: $(COURSE_SRC) $(DERIVATION) $(SIM) reports/course.py \
+                         reports/lessons.py reports/drawings.py | $(COURSE_STAMP)
+	$(PY) -m elevib.reports.course --out build/course
 
 # ---- speed (measured, never asserted in tests) ------------------------------------------------
 bench: $(STAMP) ## Time derivation+audit, the solvers, the sweeps, the CLI and the report

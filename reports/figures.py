@@ -12,7 +12,8 @@ Agg for raster output, fixed style (:data:`STYLE`: matplotlib's bundled DejaVu S
 paths in SVG, fixed SVG hash salt), fixed size and dpi, and no creator, date or software
 metadata, so the same data give the same bytes.  Files are written atomically.
 
-This is the only module of the project that imports matplotlib.
+This module and :mod:`reports.drawings` (the model sketch it draws) are the only ones that
+import matplotlib.
 """
 
 from __future__ import annotations
@@ -616,20 +617,21 @@ def _mode_title(m: dict) -> str:
     return f"{name}\n$f_n$ = {f} Hz, ζ = {m['zeta']:.3f}"
 
 
-def _draw_mode(ax, m: dict, l1: float, l2: float) -> None:
+def _draw_mode(ax, m: dict, l1: float, l2: float, amp: float | None = None) -> None:
     """Sketch one mode shape.
 
     The cabin is a box from ``-l2`` to ``+l1`` with a centre bar, each height ``z`` displaced
     by ``x - z theta``; rollers 1, 2 (left; top, bottom) and 3, 4 (right) sit between the
     cabin and the rails, displaced by ``x1..x4``.  All displacements share one scale; grey
-    outlines and hollow circles are the rest position, arrows show the motion.
+    outlines and hollow circles are the rest position, arrows show the motion.  ``amp`` fixes
+    the displacement that is drawn full size (default: the mode's largest), for animations.
     """
     x, th, *rollers = (float(v) for v in m["shape"])
     z_shoe = {1: l1, 2: -l2, 3: l1, 4: -l2}
     side = {1: -1, 2: -1, 3: 1, 4: 1}
     w, r_roll, r_rail, a_max = 0.40, 0.76, 1.04, 0.17  # sketch units: half-widths, amplitude
     cab = {z: x - z * th for z in (l1, -l2)}
-    amp = max(max(abs(v) for v in cab.values()), max(abs(v) for v in rollers))
+    amp = amp or max(max(abs(v) for v in cab.values()), max(abs(v) for v in rollers))
     s = a_max / amp if amp > 0 else 0.0
     zmin, zmax = -l2 - 0.5, l1 + 0.5
     arrow = {
@@ -725,7 +727,10 @@ def plot_frf(data_dir: Path) -> Figure:
     """Frequency response |H| and phase, rail displacement -> cabin acceleration.
 
     Reads ``frf.json`` and ``modes.json``.  Vertical markers: the fundamental excitation
-    frequency of each rail model at v0 (``excitation_hz``) and the two cabin modes.
+    frequency of each rail model at v0 (``excitation_hz``) and the two cabin modes.  The phase
+    is ``phase_centered_deg`` (against the rail at mid-span between the shoes, so the pure delay
+    of the shoe spacing is removed and it stays within +-180 deg); the top axis of the magnitude
+    marks the predicted notches of the wheelbase filter, ``notch_predicted_hz``.
     """
     d = read_json(data_dir / "frf.json")
     modes = read_json(data_dir / "modes.json")["modes"]
@@ -738,9 +743,11 @@ def plot_frf(data_dir: Path) -> Figure:
             continue
         c = DISTRIBUTION_COLORS[name]
         ax_m.loglog(f, r["magnitude"], color=c, lw=1.4, label=name)
+        phase = np.array(r.get("phase_centered_deg", r["phase_deg"]), dtype=float)
+        phase[1:][np.abs(np.diff(phase)) > 180.0] = np.nan  # no vertical line at a wrap
         ax_p.semilogx(
             f,
-            r["phase_deg"],
+            phase,
             color=c,
             lw=1.2,
             ls="-" if name == "parallel" else (0, (4, 3)),
@@ -797,11 +804,31 @@ def plot_frf(data_dir: Path) -> Figure:
             transform=ax_p.get_xaxis_transform(),
             color="0.3",
         )
+    if "notch_predicted_hz" in d:
+        notch = [x for x in d["notch_predicted_hz"] if x <= 10.0]
+        sec = ax_m.secondary_xaxis("top")
+        sec.set_xticks(notch, labels=[])
+        sec.tick_params(direction="in", length=5, color=DISTRIBUTION_COLORS["unilateral"])
+        ax_m.text(
+            0.02,
+            0.97,
+            "ticks on top: notches (k + ½) v₀/L of the\n"
+            f"shoe delay L/v₀ (every {d['notch_spacing_hz']:.2f} Hz)",
+            transform=ax_m.transAxes,
+            fontsize=8,
+            va="top",
+            color="0.3",
+        )
+    if "phase_centered_deg" in next(iter(d["response"].values())):
+        ax_p.set_ylim(-200, 200)
+        ax_p.set_yticks([-180, -90, 0, 90, 180])
+        ax_p.set_ylabel(f"phase [deg]\n(delay {d['centre_delay_s']:.2f} s removed)")
+    else:
+        ax_p.set_ylabel("phase [deg]")
     ax_m.set_ylabel("|H| [(m/s²)/m]")
-    ax_p.set_ylabel("phase [deg]")
     ax_p.set_xlabel("excitation frequency f [Hz]")
     ax_p.set_xlim(f[0], f[-1])
-    ax_m.legend(loc="upper left")
+    ax_m.legend(loc="lower right" if "notch_predicted_hz" in d else "upper left")
     ax_p.legend(
         handles=handles,
         loc="upper left",
@@ -811,6 +838,18 @@ def plot_frf(data_dir: Path) -> Figure:
     )
     ax_m.set_title("FRF: rail displacement → cabin acceleration at the centroid", fontsize=10)
     return fig
+
+
+@_styled
+def plot_model_sketch(data_dir: Path) -> Figure:
+    """The 6-DOF model drawn from the derived model (:func:`reports.drawings.model_sketch`).
+
+    Reads ``modes.json`` (for ``l1``, ``l2``).
+    """
+    from elevib.reports.drawings import model_sketch
+
+    d = read_json(data_dir / "modes.json")
+    return model_sketch(d["l1"], d["l2"])
 
 
 #: Figure name -> plot function.
@@ -825,6 +864,7 @@ FIGURES: dict[str, Callable[[Path], Figure]] = {
     "fig14": plot_fig14,
     "modes": plot_modes,
     "frf": plot_frf,
+    "model_sketch": plot_model_sketch,
 }
 
 
@@ -935,5 +975,6 @@ __all__ = [
     "plot_fig14",
     "plot_modes",
     "plot_frf",
+    "plot_model_sketch",
     "write_figure",
 ]

@@ -119,6 +119,16 @@ FIGURES = (
         "top and bottom shoes.",
         ("frf",),
     ),
+    Figure(
+        "model_sketch",
+        None,
+        "The model",
+        "The six-degree-of-freedom model, drawn from its definition: the cabin (x, θ) on four "
+        "roller guide shoes, each roller (x1 to x4) between its tyre (k1, c1) on the rail "
+        "(u1 to u4) and its shoe spring (k2, c2) on the cabin, at l1 above and l2 below the "
+        "centroid.",
+        ("table1",),
+    ),
 )
 FIGURE_NAMES = tuple(f.name for f in FIGURES)
 FIGURES_BY_NAME = {f.name: f for f in FIGURES}
