@@ -80,8 +80,8 @@ codegen: $(STAMP) ## Regenerate sim/_kernels.py from the symbolic model
 # ---- the audit of the paper -------------------------------------------------------------------
 audit: $(AUDIT) ## Audit the paper's equations and claims -> build/tables/audit_*.csv
 
-$(AUDIT) &: $(DERIVATION) | $(STAMP)
-	$(PY) -m elevib.derivation.audit
+$(AUDIT) &: $(DERIVATION) reports/audit_tables.py reports/io.py | $(STAMP)
+	$(PY) -m elevib.reports.audit_tables
 
 model: build/model.json ## Export the derived model (symbolic + Table 1 values) -> build/model.json
 

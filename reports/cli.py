@@ -192,10 +192,11 @@ def _settings(args):
 
 def cmd_audit(args) -> int:
     from elevib.derivation import audit
+    from elevib.reports.audit_tables import write_tables
 
     eq, cl = audit.equation_audit(), audit.claims_audit()
     if args.out:
-        audit.write_tables(args.out, equations=eq, claims=cl)
+        write_tables(args.out, equations=eq, claims=cl)
     print(audit.to_markdown(eq, cl))
     return 0
 

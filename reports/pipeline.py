@@ -47,8 +47,8 @@ def build_report(
     Path
         The path of ``report.html``.
     """
-    from elevib.derivation.audit import write_tables
     from elevib.reports import compute, derivation_doc, figures, render, results
+    from elevib.reports.audit_tables import write_tables
     from elevib.reports.io import write_text
     from elevib.sim import _alloc
     from elevib.sim.params import load_parameters

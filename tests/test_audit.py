@@ -13,6 +13,7 @@ import sympy as sp
 from elevib.derivation import audit, paper
 from elevib.derivation.equations import linear_equations
 from elevib.derivation.model import m0, m1, q, qd, qdd, u, ud
+from elevib.reports.audit_tables import write_tables
 
 x, theta, x1, x2, x3, x4 = q
 x_dot, theta_dot, x1_dot, x2_dot, x3_dot, x4_dot = qd
@@ -113,10 +114,13 @@ def test_line7_is_the_bottom_half_of_the_theta_equation(eq):
     r = _row(eq, "E1-L7")
     assert (r["row"], r["verdict"]) == ("theta", "missing term(s)")
     (f,) = _findings(eq, 7).itertuples()
-    missing = sp.parse_expr(f.derived, local_dict=audit._NS)
+    missing = sp.parse_expr(f.derived, local_dict=audit.EQ1_SYMBOLS)
     top = linear_equations()[1].subs({s: 0 for s in (x2, x4, x2_dot, x4_dot)})
     # the missing part is exactly the top-shoe moment -l1[...] (no l2 term, no inertia)
-    assert sp.expand(missing - (top - top.coeff(qdd[1]) * qdd[1]).subs(audit._NS["l2"], 0)) == 0
+    assert (
+        sp.expand(missing - (top - top.coeff(qdd[1]) * qdd[1]).subs(audit.EQ1_SYMBOLS["l2"], 0))
+        == 0
+    )
 
 
 def test_line8_wrong_coefficient_and_wrong_index(eq):
@@ -133,11 +137,14 @@ def test_line8_wrong_coefficient_and_wrong_index(eq):
 def test_combined_reading_of_lines_7_and_8(eq):
     r = _row(eq, "E1-L7+8")
     assert r["verdict"] == "wrong coefficient; wrong index"
-    comb = sp.parse_expr(r["printed"], local_dict=audit._NS)
+    comb = sp.parse_expr(r["printed"], local_dict=audit.EQ1_SYMBOLS)
     lines = [audit.parse_eq1(paper.EQ1_LINES[k].expr, paper.EQ1_READINGS) for k in (6, 7)]
     J_tdd = lines[0].coeff(qdd[1]) * qdd[1]
     assert sp.expand(comb - (lines[0] + lines[1] - J_tdd)) == 0
-    assert sp.expand(sp.parse_expr(r["derived"], local_dict=audit._NS) - linear_equations()[1]) == 0
+    assert (
+        sp.expand(sp.parse_expr(r["derived"], local_dict=audit.EQ1_SYMBOLS) - linear_equations()[1])
+        == 0
+    )
 
 
 def test_l_l_reading_is_reported(eq):
@@ -265,7 +272,7 @@ def test_without_the_reading_l_l_is_a_wrong_symbol():
 
 
 def test_classify_numeric_coefficient_and_agreement():
-    k1 = audit._NS["k1"]
+    k1 = audit.EQ1_SYMBOLS["k1"]
     (f,) = audit.classify(2 * k1 * x1 + m1 * qdd[2], k1 * x1 + m1 * qdd[2])
     assert f.verdict == "wrong coefficient" and f.printed == 2 * k1 * x1
     assert audit.classify(k1 * x1, k1 * x1) == []
@@ -421,9 +428,9 @@ def test_wrong_preload_and_fixed_wy_are_noticed():
 
 
 def test_write_tables_atomic_and_deterministic(tmp_path):
-    paths = audit.write_tables(tmp_path)
+    paths = write_tables(tmp_path)
     first = {k: p.read_bytes() for k, p in paths.items()}
-    paths2 = audit.write_tables(tmp_path)
+    paths2 = write_tables(tmp_path)
     assert {k: p.read_bytes() for k, p in paths2.items()} == first
     assert sorted(p.name for p in tmp_path.iterdir()) == ["audit_claims.csv", "audit_equations.csv"]
     back = pd.read_csv(paths["equations"], keep_default_na=False)

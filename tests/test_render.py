@@ -59,7 +59,7 @@ def _run(*args: str) -> None:
 @pytest.fixture(scope="module")
 def built(tmp_path_factory) -> Path:
     """A report folder built from scratch: data, results.json, report.md, report.html."""
-    from elevib.derivation.audit import write_tables
+    from elevib.reports.audit_tables import write_tables
     from elevib.reports.results import DATA
 
     out = tmp_path_factory.mktemp("report")
