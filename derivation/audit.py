@@ -33,16 +33,18 @@ import pandas as pd
 
 from elevib.derivation.audit_claim_rows import ABOUT, CLAIM_COLUMNS, CLAIM_VERDICTS, ClaimRow
 from elevib.derivation.audit_claims import claims_audit
+from elevib.derivation.audit_eq1 import (
+    Eq1Audit,
+    LineAudit,
+    audit_eq1,
+    implied_matrices,
+    row_findings,
+)
 from elevib.derivation.audit_equations import (
     EQUATION_COLUMNS,
     EQUATION_VERDICTS,
-    Eq1Audit,
     EquationRow,
-    LineAudit,
-    audit_eq1,
     equation_audit,
-    implied_matrices,
-    row_findings,
 )
 from elevib.derivation.audit_terms import (
     BASIS,

@@ -1,6 +1,6 @@
 """The hypothesis "the paper simulated its printed equations": models built from Eq. (1) as printed.
 
-The audit (:func:`derivation.audit.implied_matrices`) reads the matrices ``M, R, K, Ku, Cu`` off
+The audit (:func:`derivation.audit_eq1.implied_matrices`) reads the matrices ``M, R, K, Ku, Cu`` off
 the printed lines of Eq. (1).  Each variant below takes some of those printed rows in place of the
 derived ones, is turned into numbers with ``sympy.lambdify`` (nothing typed by hand), and is run
 through the same exact solver and metric as every other case.
@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
-from elevib.derivation.audit import audit_eq1, implied_matrices
+from elevib.derivation.audit_eq1 import audit_eq1, implied_matrices
 from elevib.derivation.equations import linear_matrices
 from elevib.derivation.model import PARAMETERS
 from elevib.sim.params import Parameters
