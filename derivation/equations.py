@@ -190,3 +190,46 @@ def linear_equations() -> tuple[sp.Expr, ...]:
     lm = linear_matrices()
     E = lm.M * qdd + lm.R * qd + lm.K * q - lm.Ku * u - lm.Cu * ud
     return tuple(sp.expand(e) for e in E)
+
+
+@dataclass(frozen=True)
+class DerivationsAgreement:
+    """Whether the two derivations agree, equation by equation and matrix by matrix."""
+
+    nonlinear: tuple[bool, ...]  # per coordinate of P: simplify(lagrange - dalembert) == 0
+    matrices: dict[str, bool]  # per matrix M, R, K, Ku, Cu: same shape, simplify(A - B) == 0
+
+    @property
+    def all(self) -> bool:
+        """True if every equation and every matrix agrees."""
+        return all(self.nonlinear) and all(self.matrices.values())
+
+
+@cache
+def lagrange_equals_dalembert() -> DerivationsAgreement:
+    """Prove that Lagrange (energies) and D'Alembert (forces, ``r x F``) give the same model.
+
+    The nonlinear equations are compared one by one, then the linearized matrices
+    (:func:`linear_matrices` of each method) entry by entry: ``simplify(A - B) == 0`` exactly,
+    no numbers involved.  Used by the test suite and by the report's derivation document.
+
+    Examples
+    --------
+    >>> agreement = lagrange_equals_dalembert()
+    >>> agreement.matrices["K"], len(agreement.nonlinear), agreement.all
+    (True, 6, True)
+    """
+    nonlinear = tuple(
+        bool(sp.simplify(a - b) == 0)
+        for a, b in zip(lagrange_equations(), dalembert_equations(), strict=True)
+    )
+    lagrange = linear_matrices("lagrange").as_dict()
+    dalembert = linear_matrices("dalembert").as_dict()
+    matrices = {
+        name: bool(
+            a.shape == dalembert[name].shape
+            and sp.simplify(a - dalembert[name]) == sp.zeros(*a.shape)
+        )
+        for name, a in lagrange.items()
+    }
+    return DerivationsAgreement(nonlinear, matrices)

@@ -846,24 +846,16 @@ def _mtext(s: str) -> str:
 
 def build() -> dict:
     """Assemble the derivation document (a dict ready for :func:`reports.io.write_json`)."""
-    from elevib.derivation.equations import (
-        dalembert_equations,
-        energies,
-        lagrange_equations,
-        linear_matrices,
-    )
+    from elevib.derivation.equations import energies, lagrange_equals_dalembert, linear_matrices
     from elevib.derivation.model import c1, q, u
     from elevib.derivation.state_space import STATE_NAMES, state_space
 
     en = energies()
     elements, attachments = _elements()
     lag = linear_matrices("lagrange").as_dict()
-    dal = linear_matrices("dalembert").as_dict()
-    matrix_ok = {n: bool(sp.simplify(lag[n] - dal[n]) == sp.zeros(*lag[n].shape)) for n in lag}
-    nonlinear_ok = [
-        bool(sp.simplify(a - b) == 0)
-        for a, b in zip(lagrange_equations(), dalembert_equations(), strict=True)
-    ]
+    agreement = lagrange_equals_dalembert()
+    matrix_ok = dict(agreement.matrices)
+    nonlinear_ok = list(agreement.nonlinear)
     ss = state_space()
     n = len(q)
     z = sp.Matrix(sp.symbols(" ".join(STATE_NAMES[n:]), real=True))
@@ -904,7 +896,7 @@ def build() -> dict:
         "dalembert": {
             "matrices": matrix_ok,
             "nonlinear": nonlinear_ok,
-            "all": all(matrix_ok.values()) and all(nonlinear_ok),
+            "all": agreement.all,
         },
         "checks": checks,
         "state_space": {

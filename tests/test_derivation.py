@@ -7,6 +7,7 @@ import sympy as sp
 from elevib.derivation.equations import (
     dalembert_equations,
     energies,
+    lagrange_equals_dalembert,
     lagrange_equations,
     linear_equations,
     linear_matrices,
@@ -29,17 +30,23 @@ NAMES = ("M", "R", "K", "Ku", "Cu")
 
 def test_nonlinear_equations_agree_symbolically():
     """Lagrange (energies) and D'Alembert (forces, r x F) give identical nonlinear equations."""
-    for la, da in zip(lagrange_equations(), dalembert_equations(), strict=True):
-        assert sp.simplify(la - da) == 0
+    agreement = lagrange_equals_dalembert()
+    assert agreement.nonlinear == (True,) * len(q)
+    assert agreement.all
 
 
 @pytest.mark.parametrize("name", NAMES)
 def test_linear_matrices_agree_symbolically(name):
     """simplify(A - B) == 0 entry by entry for M, R, K, Ku, Cu."""
-    a = linear_matrices("lagrange").as_dict()[name]
-    b = linear_matrices("dalembert").as_dict()[name]
-    assert a.shape == b.shape
-    assert sp.simplify(a - b) == sp.zeros(*a.shape)
+    assert lagrange_equals_dalembert().matrices[name] is True
+
+
+def test_agreement_notices_a_difference():
+    """The comparison can fail: a derivation with one spring stiffened does not agree."""
+    from elevib.derivation.model import k1
+
+    la = lagrange_equations()[2]
+    assert sp.simplify(la.subs(k1, 2 * k1) - dalembert_equations()[2]) != 0
 
 
 def test_shapes():
