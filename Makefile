@@ -75,7 +75,7 @@ lint: $(STAMP) ## ruff check + format check
 	$(BIN)/ruff format --check .
 
 codegen: $(STAMP) ## Regenerate sim/_kernels.py from the symbolic model
-	$(PY) -m elevib.derivation.codegen
+	$(PY) -m elevib.reports.codegen
 
 # ---- the audit of the paper -------------------------------------------------------------------
 audit: $(AUDIT) ## Audit the paper's equations and claims -> build/tables/audit_*.csv

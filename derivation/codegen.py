@@ -1,10 +1,10 @@
 """Generate the numeric kernels of :mod:`sim` from the symbolic model (PyDy-style code generation).
 
-``python -m elevib.derivation.codegen`` (or ``make codegen``) writes ``sim/_kernels.py``:
-plain NumPy
-functions with common subexpressions eliminated, whose docstrings give the argument order.  The file
-is committed so that simulating never imports SymPy; ``tests/test_codegen.py`` regenerates it in
-memory and fails if the committed file is stale.
+:func:`generate` returns the source of ``sim/_kernels.py``: plain NumPy functions with common
+subexpressions eliminated, whose docstrings give the argument order.  ``make codegen``
+(``python -m elevib.reports.codegen``, the project's one atomic writer) writes it to
+:data:`TARGET`.  The file is committed so that simulating never imports SymPy;
+``tests/test_codegen.py`` regenerates it in memory and fails if the committed file is stale.
 
 Every generated function broadcasts: pass scalars for one system, or arrays of equal (or
 broadcastable) shape for a batch of systems; the matrices then have shape ``batch + (rows, cols)``.
@@ -13,7 +13,6 @@ broadcastable) shape for a batch of systems; the matrices then have shape ``batc
 from __future__ import annotations
 
 import hashlib
-import sys
 from importlib import resources
 from pathlib import Path
 
@@ -96,17 +95,3 @@ OUTPUT_NAMES = {tuple(OUTPUT_NAMES)!r}
 
 '''
     return header + "\n" + code
-
-
-def write(path: Path = TARGET) -> Path:
-    """Write the generated module atomically to ``path``."""
-    src = generate()
-    tmp = path.with_suffix(".py.tmp")
-    tmp.write_text(src)
-    tmp.replace(path)
-    return path
-
-
-if __name__ == "__main__":  # pragma: no cover - exercised by `make codegen`
-    out = write(Path(sys.argv[1]) if len(sys.argv) > 1 else TARGET)
-    print(f"wrote {out}")
