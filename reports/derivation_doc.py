@@ -60,7 +60,8 @@ Keys of ``derivation.json``
     ``G_is_zero_at_c1_0`` (bool: with the roller damping ``c1 = 0`` of Table 1 the change of
     variable is the identity).
 ``formulas``
-    The generic formulas the report explains (typed here once, in both notations): ``lagrange``,
+    The generic formulas the report explains (typed once, as LaTeX in :data:`FORMULAS`; the MathML
+    is converted by :mod:`reports.mathml`): ``lagrange``,
     ``lagrangian``, ``T_general``, ``V_general``, ``D_general``, ``matrix_form``,
     ``small_angle``, ``dalembert_force``, ``dalembert_moment``, ``change_of_variable``,
     ``state_equation``, ``A_block``, ``B_block``, ``cancellation``, ``input_rate``.
@@ -79,9 +80,8 @@ from sympy.physics.vector.printing import vlatex
 from sympy.printing.mathml import MathMLPresentationPrinter
 
 from elevib.reports.io import write_json
+from elevib.reports.mathml import MATHML_NS, tex_to_mathml
 from elevib.reports.unicode_math import bold_letters
-
-MATHML_NS = "http://www.w3.org/1998/Math/MathML"
 
 #: Short labels of the symbols (labels, not prose).
 COORDINATE_LABELS = {
@@ -554,294 +554,68 @@ def _matrix_item(m: sp.Matrix, name: str | None = None, transpose: bool = False)
     return {"latex": f"{tex} = {body_t}", "mathml": wrap(f"<mrow>{mml}<mo>=</mo>{body_m}</mrow>")}
 
 
-# ---- the generic formulas: a tiny MathML builder so each is typed once, legibly -------------
-
-
-def _mi(s: str) -> str:
-    return f"<mi>{s}</mi>"
-
-
-def _mn(s: str) -> str:
-    return f"<mn>{s}</mn>"
-
-
-def _mo(s: str) -> str:
-    return f"<mo>{s}</mo>"
-
-
-def _row(*parts: str) -> str:
-    return "<mrow>" + "".join(parts) + "</mrow>"
-
-
-def _sub(base: str, index: str) -> str:
-    return f"<msub>{base}{index}</msub>"
-
-
-def _sup(base: str, index: str) -> str:
-    return f"<msup>{base}{index}</msup>"
-
-
-def _frac(a: str, b: str) -> str:
-    return f"<mfrac>{a}{b}</mfrac>"
-
-
-def _dot(base: str, n: int = 1) -> str:
-    return f'<mover accent="true">{base}<mo>{_ACCENTS["dot" if n == 1 else "ddot"]}</mo></mover>'
-
-
-def _paren(*parts: str) -> str:
-    return _row(_mo("("), *parts, _mo(")"))
+# ---- the generic formulas: typed once, as LaTeX -----------------------------------------------
 
 
 def _bold(s: str) -> str:
     return f"<mi>{bold_letters(s)}</mi>"
 
 
-def _blocks(rows: list[list[str]]) -> str:
-    body = "".join("<mtr>" + "".join(f"<mtd>{c}</mtd>" for c in r) + "</mtr>" for r in rows)
-    return _row(_mo("["), f"<mtable>{body}</mtable>", _mo("]"))
+#: The textbook formulas the report explains, typed once as LaTeX; their MathML comes from
+#: :func:`elevib.reports.mathml.tex_to_mathml` (:func:`_formulas`).
+FORMULAS: dict[str, str] = {
+    "lagrange": (
+        r"\frac{d}{dt}\left(\frac{\partial L}{\partial \dot{q}_j}\right)"
+        r" - \frac{\partial L}{\partial q_j} + \frac{\partial D}{\partial \dot{q}_j} = Q_j"
+    ),
+    "lagrangian": r"L = T - V",
+    "T_general": (
+        r"T = \sum_{\text{bodies}} \left(\tfrac{1}{2} m\, v^2"
+        r" + \tfrac{1}{2} J\, \omega^2\right)"
+    ),
+    "V_general": r"V = \sum_{\text{springs}} \tfrac{1}{2} k\, e^2",
+    "D_general": r"D = \sum_{\text{dampers}} \tfrac{1}{2} c\, \dot{e}^2",
+    "matrix_form": (
+        r"\mathbf{M}\ddot{\mathbf{P}} + \mathbf{R}\dot{\mathbf{P}} + \mathbf{K}\mathbf{P}"
+        r" = \mathbf{Q}(t) = \mathbf{K}_u \mathbf{u} + \mathbf{C}_u \dot{\mathbf{u}}"
+    ),
+    "small_angle": r"\sin\theta \approx \theta, \qquad \cos\theta \approx 1",
+    "dalembert_force": r"\sum F_x - m\, a_x = 0",
+    "dalembert_moment": (
+        r"\sum (\mathbf{r} \times \mathbf{F}) \cdot \mathbf{n} - J \ddot{\theta} = 0"
+    ),
+    "change_of_variable": (
+        r"\mathbf{z} = \dot{\mathbf{P}} - \mathbf{G}\mathbf{u}, \qquad"
+        r" \mathbf{G} = \mathbf{M}^{-1}\mathbf{C}_u, \qquad"
+        r" \mathbf{X} = \begin{bmatrix}\mathbf{P}\\ \mathbf{z}\end{bmatrix}"
+    ),
+    "state_equation": r"\dot{\mathbf{X}} = \mathbf{A}\mathbf{X} + \mathbf{B}\mathbf{u}",
+    "A_block": (
+        r"\mathbf{A} = \begin{bmatrix} \mathbf{0} & \mathbf{I} \\"
+        r" -\mathbf{M}^{-1}\mathbf{K} & -\mathbf{M}^{-1}\mathbf{R} \end{bmatrix}"
+    ),
+    "B_block": (
+        r"\mathbf{B} = \begin{bmatrix} \mathbf{G} \\"
+        r" \mathbf{M}^{-1}\left(\mathbf{K}_u - \mathbf{R}\mathbf{G}\right) \end{bmatrix}"
+    ),
+    "cancellation": (
+        r"\mathbf{M}\dot{\mathbf{z}} + \mathbf{M}\mathbf{G}\dot{\mathbf{u}}"
+        r" + \mathbf{R}\left(\mathbf{z} + \mathbf{G}\mathbf{u}\right) + \mathbf{K}\mathbf{P}"
+        r" = \mathbf{K}_u\mathbf{u} + \mathbf{C}_u\dot{\mathbf{u}}"
+        r" \;\Rightarrow\; \mathbf{M}\dot{\mathbf{z}}"
+        r" = -\mathbf{K}\mathbf{P} - \mathbf{R}\mathbf{z}"
+        r" + \left(\mathbf{K}_u - \mathbf{R}\mathbf{G}\right)\mathbf{u}"
+    ),
+    "input_rate": r"\dot{\mathbf{u}}(t) = H\,\delta(t - t_k) \text{ at a step of height } H",
+}
 
 
 def _formulas() -> dict[str, dict[str, str]]:
-    """Textbook formulas that the report explains, in LaTeX and MathML side by side."""
-    d, partial = _mi("d"), _mo("&#x2202;")
-    qj, qjd = _sub(_mi("q"), _mi("j")), _sub(_dot(_mi("q")), _mi("j"))
-    L, D, T, V = _mi("L"), _mi("D"), _mi("T"), _mi("V")
-    half = _frac(_mn("1"), _mn("2"))
-    P, u, z, X = _bold("P"), _bold("u"), _bold("z"), _bold("X")
-    M, R, K, G, A, B = (_bold(s) for s in "MRKGAB")
-    Ku, Cu = _sub(_bold("K"), _mi("u")), _sub(_bold("C"), _mi("u"))
-    Minv = _sup(M, _row(_mo("-"), _mn("1")))
-    Pd, Pdd, ud, zd, Xd = _dot(P), _dot(P, 2), _dot(u), _dot(z), _dot(X)
-    theta = _mi("&#x3b8;")
-    sigma = _mo("&#x2211;")
-    e, c, k, m, v = _mi("e"), _mi("c"), _mi("k"), _mi("m"), _mi("v")
-    pairs = {
-        "lagrange": (
-            r"\frac{d}{dt}\left(\frac{\partial L}{\partial \dot{q}_j}\right)"
-            r" - \frac{\partial L}{\partial q_j} + \frac{\partial D}{\partial \dot{q}_j} = Q_j",
-            _row(
-                _frac(d, _row(d, _mi("t"))),
-                _paren(_frac(_row(partial, L), _row(partial, qjd))),
-                _mo("-"),
-                _frac(_row(partial, L), _row(partial, qj)),
-                _mo("+"),
-                _frac(_row(partial, D), _row(partial, qjd)),
-                _mo("="),
-                _sub(_mi("Q"), _mi("j")),
-            ),
-        ),
-        "lagrangian": (r"L = T - V", _row(L, _mo("="), T, _mo("-"), V)),
-        "T_general": (
-            r"T = \sum_{\text{bodies}} \left(\tfrac{1}{2} m\, v^2"
-            r" + \tfrac{1}{2} J\, \omega^2\right)",
-            _row(
-                T,
-                _mo("="),
-                f"<munder>{sigma}<mtext>bodies</mtext></munder>",
-                _paren(
-                    half,
-                    m,
-                    _sup(v, _mn("2")),
-                    _mo("+"),
-                    half,
-                    _mi("J"),
-                    _sup(_mi("&#x3c9;"), _mn("2")),
-                ),
-            ),
-        ),
-        "V_general": (
-            r"V = \sum_{\text{springs}} \tfrac{1}{2} k\, e^2",
-            _row(
-                V,
-                _mo("="),
-                f"<munder>{sigma}<mtext>springs</mtext></munder>",
-                half,
-                k,
-                _sup(e, _mn("2")),
-            ),
-        ),
-        "D_general": (
-            r"D = \sum_{\text{dampers}} \tfrac{1}{2} c\, \dot{e}^2",
-            _row(
-                D,
-                _mo("="),
-                f"<munder>{sigma}<mtext>dampers</mtext></munder>",
-                half,
-                c,
-                _sup(_dot(e), _mn("2")),
-            ),
-        ),
-        "matrix_form": (
-            r"\mathbf{M}\ddot{\mathbf{P}} + \mathbf{R}\dot{\mathbf{P}} + \mathbf{K}\mathbf{P}"
-            r" = \mathbf{Q}(t) = \mathbf{K}_u \mathbf{u} + \mathbf{C}_u \dot{\mathbf{u}}",
-            _row(
-                M,
-                Pdd,
-                _mo("+"),
-                R,
-                Pd,
-                _mo("+"),
-                K,
-                P,
-                _mo("="),
-                _bold("Q"),
-                _paren(_mi("t")),
-                _mo("="),
-                Ku,
-                u,
-                _mo("+"),
-                Cu,
-                ud,
-            ),
-        ),
-        "small_angle": (
-            r"\sin\theta \approx \theta, \qquad \cos\theta \approx 1",
-            _row(
-                _mi("sin"),
-                _mo("&#x2061;"),
-                theta,
-                _mo("&#x2248;"),
-                theta,
-                _mo(","),
-                "<mspace width='2em'/>",
-                _mi("cos"),
-                _mo("&#x2061;"),
-                theta,
-                _mo("&#x2248;"),
-                _mn("1"),
-            ),
-        ),
-        "dalembert_force": (
-            r"\sum F_x - m\, a_x = 0",
-            _row(
-                sigma,
-                _sub(_mi("F"), _mi("x")),
-                _mo("-"),
-                m,
-                _sub(_mi("a"), _mi("x")),
-                _mo("="),
-                _mn("0"),
-            ),
-        ),
-        "dalembert_moment": (
-            r"\sum (\mathbf{r} \times \mathbf{F}) \cdot \mathbf{n} - J \ddot{\theta} = 0",
-            _row(
-                sigma,
-                _paren(_bold("r"), _mo("&#xd7;"), _bold("F")),
-                _mo("&#x22c5;"),
-                _bold("n"),
-                _mo("-"),
-                _mi("J"),
-                _dot(theta, 2),
-                _mo("="),
-                _mn("0"),
-            ),
-        ),
-        "change_of_variable": (
-            r"\mathbf{z} = \dot{\mathbf{P}} - \mathbf{G}\mathbf{u}, \qquad"
-            r" \mathbf{G} = \mathbf{M}^{-1}\mathbf{C}_u, \qquad"
-            r" \mathbf{X} = \begin{bmatrix}\mathbf{P}\\ \mathbf{z}\end{bmatrix}",
-            _row(
-                z,
-                _mo("="),
-                Pd,
-                _mo("-"),
-                G,
-                u,
-                _mo(","),
-                "<mspace width='2em'/>",
-                G,
-                _mo("="),
-                Minv,
-                Cu,
-                _mo(","),
-                "<mspace width='2em'/>",
-                X,
-                _mo("="),
-                _blocks([[P], [z]]),
-            ),
-        ),
-        "state_equation": (
-            r"\dot{\mathbf{X}} = \mathbf{A}\mathbf{X} + \mathbf{B}\mathbf{u}",
-            _row(Xd, _mo("="), A, X, _mo("+"), B, u),
-        ),
-        "A_block": (
-            r"\mathbf{A} = \begin{bmatrix} \mathbf{0} & \mathbf{I} \\"
-            r" -\mathbf{M}^{-1}\mathbf{K} & -\mathbf{M}^{-1}\mathbf{R} \end{bmatrix}",
-            _row(
-                A,
-                _mo("="),
-                _blocks(
-                    [[_bold("0"), _bold("I")], [_row(_mo("-"), Minv, K), _row(_mo("-"), Minv, R)]]
-                ),
-            ),
-        ),
-        "B_block": (
-            r"\mathbf{B} = \begin{bmatrix} \mathbf{G} \\"
-            r" \mathbf{M}^{-1}\left(\mathbf{K}_u - \mathbf{R}\mathbf{G}\right) \end{bmatrix}",
-            _row(B, _mo("="), _blocks([[G], [_row(Minv, _paren(Ku, _mo("-"), R, G))]])),
-        ),
-        "cancellation": (
-            r"\mathbf{M}\dot{\mathbf{z}} + \mathbf{M}\mathbf{G}\dot{\mathbf{u}}"
-            r" + \mathbf{R}\left(\mathbf{z} + \mathbf{G}\mathbf{u}\right) + \mathbf{K}\mathbf{P}"
-            r" = \mathbf{K}_u\mathbf{u} + \mathbf{C}_u\dot{\mathbf{u}}"
-            r" \;\Rightarrow\; \mathbf{M}\dot{\mathbf{z}}"
-            r" = -\mathbf{K}\mathbf{P} - \mathbf{R}\mathbf{z}"
-            r" + \left(\mathbf{K}_u - \mathbf{R}\mathbf{G}\right)\mathbf{u}",
-            _row(
-                M,
-                zd,
-                _mo("+"),
-                M,
-                G,
-                ud,
-                _mo("+"),
-                R,
-                _paren(z, _mo("+"), G, u),
-                _mo("+"),
-                K,
-                P,
-                _mo("="),
-                Ku,
-                u,
-                _mo("+"),
-                Cu,
-                ud,
-                _mo("&#x21d2;"),
-                M,
-                zd,
-                _mo("="),
-                _mo("-"),
-                K,
-                P,
-                _mo("-"),
-                R,
-                z,
-                _mo("+"),
-                _paren(Ku, _mo("-"), R, G),
-                u,
-            ),
-        ),
-        "input_rate": (
-            r"\dot{\mathbf{u}}(t) = H\,\delta(t - t_k) \text{ at a step of height } H",
-            _row(
-                ud,
-                _paren(_mi("t")),
-                _mo("="),
-                _mi("H"),
-                _mi("&#x3b4;"),
-                _paren(_mi("t"), _mo("-"), _sub(_mi("t"), _mi("k"))),
-                _mtext("\u00a0at a step of height\u00a0"),
-                _mi("H"),
-            ),
-        ),
+    """:data:`FORMULAS` as math items: the LaTeX and its MathML (display)."""
+    return {
+        name: {"latex": latex, "mathml": tex_to_mathml(latex, block=True)}
+        for name, latex in FORMULAS.items()
     }
-    return {name: {"latex": tex, "mathml": wrap(mml)} for name, (tex, mml) in pairs.items()}
-
-
-def _mtext(s: str) -> str:
-    return f"<mtext>{s}</mtext>"
 
 
 def build() -> dict:
