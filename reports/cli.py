@@ -299,20 +299,11 @@ def cmd_modes(args) -> int:
     from elevib.sim.modal import modes
 
     p = _params(args.params, None)
-    ms = modes(p)
-    rows = [
-        {
-            "index": m.index,
-            "name": m.name,
-            "f_undamped_Hz": m.f_undamped,
-            "f_damped_Hz": m.f_damped,
-            "zeta": m.zeta,
-            "shape": [float(v) for v in m.shape.real],
-        }
-        for m in ms
-    ]
+    rows = [m.as_record() for m in modes(p)]
     if args.json:
-        print(json.dumps(rows, indent=1))
+        from elevib.reports.io import clean
+
+        print(json.dumps(clean(rows), indent=1))
     else:
         print(
             f"{'#':>2}  {'mode':34s} {'f_undamped':>11s} {'f_damped':>9s} {'zeta':>7s}   "
@@ -321,8 +312,8 @@ def cmd_modes(args) -> int:
         for r in rows:
             shape = " ".join(f"{v:+.3f}" for v in r["shape"])
             print(
-                f"{r['index']:>2}  {r['name']:34s} {r['f_undamped_Hz']:9.3f} Hz "
-                f"{r['f_damped_Hz']:7.3f} Hz {r['zeta']:7.4f}   [{shape}]"
+                f"{r['index']:>2}  {r['name']:34s} {r['f_undamped']:9.3f} Hz "
+                f"{r['f_damped']:7.3f} Hz {r['zeta']:7.4f}   [{shape}]"
             )
     return 0
 

@@ -327,20 +327,7 @@ def compute_modes(p: Parameters, s: Settings) -> dict:
     node_height}], ``coordinates``, ``l1``, ``l2``."""
     from elevib.sim.modal import modes
 
-    rows = []
-    for m in modes(p):
-        rows.append(
-            {
-                "index": m.index,
-                "name": m.name,
-                "f_undamped": m.f_undamped,
-                "f_damped": m.f_damped,
-                "f_natural": m.f_natural,
-                "zeta": m.zeta,
-                "shape": np.real(m.shape),
-                "node_height": m.node_height,
-            }
-        )
+    rows = [m.as_record() for m in modes(p)]
     return {
         "modes": rows,
         "coordinates": ["x", "theta", "x1", "x2", "x3", "x4"],
@@ -432,7 +419,7 @@ def _resolve_settings(changes: dict, p: Parameters, base: Settings) -> Settings:
         if k == "period" and isinstance(v, str):
             v = float(v.split("*")[0]) * p.delta_l
         res[k] = v
-    return base.with_(**res)
+    return base.replace(**res)
 
 
 def compute_hypotheses(p: Parameters, s: Settings) -> dict:

@@ -87,15 +87,20 @@ class Mode:
     node_height: float
 
     def as_record(self) -> dict[str, object]:
-        """The scalar fields as a plain dict (a table row)."""
+        """The mode as a plain dict (a table row, the one shape every caller uses).
+
+        Keys: ``index``, ``name``, ``f_undamped``, ``f_natural``, ``f_damped`` [Hz], ``zeta``,
+        ``shape`` (list of 6 floats, x [m] theta [rad] x1..x4 [m] per unit), ``node_height`` [m].
+        """
         return {
             "index": self.index,
             "name": self.name,
-            "f_undamped_Hz": self.f_undamped,
-            "f_natural_Hz": self.f_natural,
-            "f_damped_Hz": self.f_damped,
+            "f_undamped": self.f_undamped,
+            "f_damped": self.f_damped,
+            "f_natural": self.f_natural,
             "zeta": self.zeta,
-            "node_height_m": self.node_height,
+            "shape": [float(v) for v in np.real(self.shape)],
+            "node_height": self.node_height,
         }
 
 

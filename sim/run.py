@@ -102,8 +102,14 @@ class Settings:
         if not (0 <= self.skip < self.duration):
             bad("skip", self.skip, f"in [0, duration = {self.duration}) s")
 
-    def with_(self, **changes) -> Settings:
-        """A copy with some fields changed (validated)."""
+    def replace(self, **changes) -> Settings:
+        """A validated copy with some fields changed (as :meth:`Parameters.replace`).
+
+        Examples
+        --------
+        >>> Settings().replace(duration=2.0).duration
+        2.0
+        """
         return replace(self, **changes)
 
     @staticmethod

@@ -73,7 +73,7 @@ def test_modes_json():
     r = elevib("modes", "--json")
     rows = json.loads(r.stdout)
     assert [m["name"] for m in rows][:2] == ["cabin translation", "cabin rotation"]
-    assert rows[0]["f_undamped_Hz"] == pytest.approx(2.083, abs=1e-3)
+    assert rows[0]["f_undamped"] == pytest.approx(2.083, abs=1e-3)
 
 
 def test_sweep_json():

@@ -42,7 +42,7 @@ def test_mode_table_of_table1():
         assert np.max(m.shape) == 1.0 and np.max(np.abs(m.shape)) == 1.0
         assert np.isclose(m.energy.sum(), 1.0)
         assert m.f_damped <= m.f_natural
-        assert set(m.as_record()) >= {"name", "f_undamped_Hz", "f_damped_Hz", "zeta"}
+        assert set(m.as_record()) >= {"name", "f_undamped", "f_damped", "zeta", "shape"}
 
 
 def test_antiphase_roller_modes_are_exact_sdof():

@@ -28,7 +28,7 @@ def p():
 @pytest.mark.parametrize("excitation", ["sinusoidal", "pulsed"])
 @pytest.mark.parametrize("initial_state", ["rest", "periodic"])
 def test_sweep_equals_single_cases(p, variable, values, apply, excitation, initial_state):
-    s = S.with_(initial_state=initial_state)
+    s = S.replace(initial_state=initial_state)
     got = sweep_array(variable, values, excitation=excitation, params=p, settings=s)
     for v, g in zip(values, got, strict=True):
         pv, amp = apply(p, v)
