@@ -1,0 +1,47 @@
+"""elevib.derivation: the symbolic model (SymPy), the transcription of the paper, its audit.
+
+The public API is listed in ``__all__`` and imported lazily on first use (importing SymPy and
+deriving the model take seconds; ``elevib.derivation.paper`` alone stays light).
+
+Examples
+--------
+>>> from elevib.derivation import linear_matrices
+>>> linear_matrices().M.shape
+(6, 6)
+"""
+
+from __future__ import annotations
+
+import importlib
+
+# name -> the module that defines it
+_EXPORTS: dict[str, str] = {
+    "PAPER": "elevib.derivation.paper",
+    "Transcription": "elevib.derivation.paper",
+    "Model": "elevib.derivation.model",
+    "build_model": "elevib.derivation.model",
+    "dalembert_equations": "elevib.derivation.equations",
+    "lagrange_equals_dalembert": "elevib.derivation.equations",
+    "lagrange_equations": "elevib.derivation.equations",
+    "linear_equations": "elevib.derivation.equations",
+    "linear_matrices": "elevib.derivation.equations",
+    "claims_audit": "elevib.derivation.audit",
+    "equation_audit": "elevib.derivation.audit",
+    "to_markdown": "elevib.derivation.audit",
+    "generate": "elevib.derivation.codegen",
+}
+
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name: str):
+    """Import a public name from its module on first use (PEP 562)."""
+    if name not in _EXPORTS:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(_EXPORTS[name]), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

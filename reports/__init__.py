@@ -1,0 +1,43 @@
+"""elevib.reports: numbers -> figures, tables, documents; the ``elevib`` CLI and pipeline steps.
+
+The public API is listed in ``__all__`` and imported lazily on first use (matplotlib, SymPy and
+Jinja load only when a step needs them).
+
+Examples
+--------
+>>> from elevib.reports import tex_to_mathml
+>>> tex_to_mathml("x_1").endswith("<msub><mi>x</mi><mn>1</mn></msub></math>")
+True
+"""
+
+from __future__ import annotations
+
+import importlib
+
+# name -> the module that defines it
+_EXPORTS: dict[str, str] = {
+    "build_report": "elevib.reports.pipeline",
+    "main": "elevib.reports.cli",
+    "load_results": "elevib.reports.render",
+    "tex_to_mathml": "elevib.reports.mathml",
+    "write_tables": "elevib.reports.audit_tables",
+    "read_json": "elevib.reports.io",
+    "write_bytes": "elevib.reports.io",
+    "write_json": "elevib.reports.io",
+    "write_text": "elevib.reports.io",
+}
+
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name: str):
+    """Import a public name from its module on first use (PEP 562)."""
+    if name not in _EXPORTS:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(_EXPORTS[name]), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

@@ -260,6 +260,13 @@ def modes(params: Parameters) -> list[Mode]:
     -------
     list of Mode
         See :class:`Mode`; ``[m.as_record() for m in modes(p)]`` is a table.
+
+    Examples
+    --------
+    >>> from elevib.sim.params import load_parameters
+    >>> first = modes(load_parameters())[0]
+    >>> round(first.f_undamped, 3), first.as_record()["shape"][:2] == list(first.shape[:2])
+    (2.083, True)
     """
     M = _kernels.linear_matrices(*params.kernel_args())[0]
     f, phi = undamped_modes(params)

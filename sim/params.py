@@ -556,6 +556,14 @@ def load_parameters(
     ParameterError
         Missing/unreadable/non-TOML file, unknown section or key, non-numeric (booleans and
         strings included), non-finite or out-of-range value.
+
+    Examples
+    --------
+    >>> p = load_parameters(overrides={"shoe.k2": 100})  # N/mm, as in Table 1
+    >>> p.k2  # N/m
+    100000.0
+    >>> p.replace(k2=1.2e5).k2
+    120000.0
     """
     default_text = (
         resources.files("elevib.sim.data").joinpath(DEFAULT_FILE).read_text(encoding="utf-8")
