@@ -77,10 +77,9 @@ def _excitations(tr: _paper.Transcription) -> list[ClaimRow]:
 
 
 def table1_rows(tr: _paper.Transcription) -> list[ClaimRow]:
-    """Table 1 and Sec. 2: the masses, the load cases of Sec. 3.4, the bracket spacing."""
+    """Table 1 and Sec. 2: m0 from m_a and m_b, m_a from the cabin and half the load."""
     rows: list[ClaimRow] = []
-    t1, s2, s23 = tr.table1, tr.sec2, tr.sec23
-    dl = s23["Delta_l"].si
+    t1, s2 = tr.table1, tr.sec2
     ma, mb = t1["m_a"].si, t1["m_b"].si
     m0 = float(
         parse_claim_expr(tr.m0_formula.rhs).subs({claim_symbol("m_a"): ma, claim_symbol("m_b"): mb})
@@ -126,6 +125,15 @@ def table1_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             explanation=f"{s2['rated_capacity'].si:g} kg / 2",
         )
     )
+    return rows
+
+
+def load_and_spacing_rows(tr: _paper.Transcription) -> list[ClaimRow]:
+    """Sec. 3.4's m0 at the lightest and heaviest load, and Sec. 2.3's bracket spacing."""
+    rows: list[ClaimRow] = []
+    s2, s23 = tr.sec2, tr.sec23
+    dl = s23["Delta_l"].si
+    mb = tr.table1["m_b"].si
     cl = tr.claim("S34-load-mass")
     empty = s2["m_cabin_frame"].si + 4 * mb
     for key, load in (("m0_min", cl.value("load_min").si), ("m0_max", cl.value("load_max").si)):
@@ -141,8 +149,7 @@ def table1_rows(tr: _paper.Transcription) -> list[ClaimRow]:
                 unit="kg",
                 verdict="agrees" if ours == cl.value(key).si else "differs",
                 explanation=f"{s2['m_cabin_frame'].si:g} kg cabin and frame + 4 x {mb:g} kg shoe "
-                f"seats + "
-                f"{load:g} kg",
+                f"seats + {load:g} kg",
                 claim=cl.id,
             )
         )
@@ -158,8 +165,8 @@ def table1_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             unit="m",
             verdict="agrees" if s23["rail_length"].si / spans == dl else "differs",
             explanation=f"{s23['rail_length'].si:g} m / {spans:g} spans; the cited standard asks "
-            f"for a spacing "
-            f"'less than {s23['bracket_spacing_max'].si:g} m' and the rail uses exactly that",
+            f"for a spacing 'less than {s23['bracket_spacing_max'].si:g} m' and the rail uses "
+            "exactly that",
         )
     )
     return rows
@@ -189,8 +196,8 @@ def _side_swap() -> dict[sp.Symbol, sp.Symbol]:
     return sub
 
 
-def structural_rows(tr: _paper.Transcription) -> list[ClaimRow]:
-    """Sec. 3.1 and 3.2 claims that follow exactly from the linear model's structure."""
+def symmetric_structure_rows(tr: _paper.Transcription) -> list[ClaimRow]:
+    """Sec. 3.1: in the symmetrical mode the cabin stays at rest (exact, from the structure)."""
     rows: list[ClaimRow] = []
     eqs = [sp.expand(e) for e in linear_equations()]
     # symmetrical: u3 = -u1, u4 = -u2 admits x = theta = 0, x3 = -x1, x4 = -x2
@@ -207,12 +214,18 @@ def structural_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             unit="m/s²",
             verdict="agrees" if ok_sym else "differs",
             explanation="with u3 = -u1, u4 = -u2 the derived equations admit x = theta = 0, x3 = "
-            "-x1, x4 = -x2 "
-            "for any u1, u2 (the cabin rows vanish, rollers 3, 4 mirror 1, 2): exact, so the "
-            "cabin acceleration is zero (Fig. 8 is compared by the report)",
+            "-x1, x4 = -x2 for any u1, u2 (the cabin rows vanish, rollers 3, 4 mirror 1, 2): "
+            "exact, so the cabin acceleration is zero (Fig. 8 is compared by the report)",
             claim="S31-symmetric-zero",
         )
     )
+    return rows
+
+
+def side_symmetry_rows(tr: _paper.Transcription) -> list[ClaimRow]:
+    """Secs. 3.1, 3.2: parallel = 2 x unilateral, superposition, linearity in H (exact)."""
+    rows: list[ClaimRow] = []
+    eqs = [sp.expand(e) for e in linear_equations()]
     # parallel = 2 x unilateral: the model is invariant under swapping the sides (1<->3, 2<->4)
     s = [sp.expand(e.xreplace(_side_swap())) for e in eqs]
     ok_par = (
@@ -235,9 +248,8 @@ def structural_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             unit="1",
             verdict="agrees" if ok_par and lin else "differs",
             explanation="the derived equations are linear and map onto themselves when the sides "
-            "are swapped "
-            "(1<->3, 2<->4), so the cabin's response to (u1, u2, u1, u2) is twice its response to "
-            "(u1, u2, 0, 0): exact (Fig. 8 is compared by the report)",
+            "are swapped (1<->3, 2<->4), so the cabin's response to (u1, u2, u1, u2) is twice its "
+            "response to (u1, u2, 0, 0): exact (Fig. 8 is compared by the report)",
             claim="S31-parallel-twice",
         )
     )
@@ -249,9 +261,8 @@ def structural_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             printed=tr.claim("S31-superposition").quote,
             verdict="agrees" if ok_par and lin else "differs",
             explanation="linearity and the side symmetry make the cabin response to (u1, u2, u3, "
-            "u4) equal to "
-            "that to (u1 + u3, u2 + u4, 0, 0): the amplitude H is the sum of both sides' "
-            "deviations",
+            "u4) equal to that to (u1 + u3, u2 + u4, 0, 0): the amplitude H is the sum of both "
+            "sides' deviations",
             claim="S31-superposition",
         )
     )
@@ -263,24 +274,27 @@ def structural_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             printed=tr.claim("S32-linear").quote,
             verdict="agrees" if lin else "differs",
             explanation="the derived equations are linear in (P, u) and every excitation of Eqs. "
-            "(5)-(8) is H "
-            "times a shape, so the response and its peak-to-peak value are proportional to H: "
-            "exact "
-            "in the linear model (Fig. 10 is compared by the report)",
+            "(5)-(8) is H times a shape, so the response and its peak-to-peak value are "
+            "proportional to H: exact in the linear model (Fig. 10 is compared by the report)",
             claim="S32-linear",
         )
     )
     return rows
 
 
-def sec32_rows(tr: _paper.Transcription) -> list[ClaimRow]:
-    """Sec. 3.2: the limit amplitudes of the four excitations and the standard's limit."""
-    rows: list[ClaimRow] = []
-    v0 = tr.sec31["v0"].si
+def _limit_amplitudes(tr: _paper.Transcription) -> dict[str, float]:
+    """Sec. 3.2's printed limit amplitude of each excitation [m]."""
     cl = tr.claim("S32-limit-amplitudes")
-    lims = {
+    return {
         k: cl.value(f"H_limit_{k}").si for k in ("sinusoidal", "triangular", "stepped", "pulsed")
     }
+
+
+def sec32_rows(tr: _paper.Transcription) -> list[ClaimRow]:
+    """Sec. 3.2: which excitation has the smallest limit amplitude; are they in range?"""
+    rows: list[ClaimRow] = []
+    cl = tr.claim("S32-limit-amplitudes")
+    lims = _limit_amplitudes(tr)
     worst = min(lims, key=lims.get)
     rows.append(
         ClaimRow(
@@ -307,13 +321,21 @@ def sec32_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             unit="m",
             verdict="agrees" if inside else "inconsistent",
             explanation=f"all four limit amplitudes lie in [{lo * 1e3:g}, {hi * 1e3:g}] mm, so "
-            f"Fig. 10 can show "
-            "where each line crosses 0.2 m/s²"
+            "Fig. 10 can show where each line crosses 0.2 m/s²"
             if inside
             else "a limit amplitude lies outside the computed range of H",
             claim=cl.id,
         )
     )
+    return rows
+
+
+def sec32_limit_rows(tr: _paper.Transcription) -> list[ClaimRow]:
+    """Secs. 3.2, 3.3: the stepped limit against Sec. 3.3's response, and the standard's limit."""
+    rows: list[ClaimRow] = []
+    v0 = tr.sec31["v0"].si
+    cl = tr.claim("S32-limit-amplitudes")
+    lims = _limit_amplitudes(tr)
     a_lim = cl.value("a_limit").si
     per_mm = a_lim / lims["stepped"] * 1e-3
     c3 = tr.claim("S33-reaches-limit")
@@ -329,11 +351,9 @@ def sec32_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             verdict="agrees"
             if per_mm * c3.value("H").si * 1e3 < c3.value("a_pp").si
             else "inconsistent",
-            explanation=f"linear in H, Sec. 3.2's printed limit {lims['stepped'] * 1e3:g} mm at "
-            f"v0 = {v0:g} m/s "
-            f"means {per_mm * 1e-3 * 1e3:.3g}"
-            f" m/s² per mm: below the 0.20 m/s² Sec. 3.3 reaches at 3.75 m/s with 1 mm, as the "
-            "increase with velocity requires",
+            explanation=f"linear in H, Sec. 3.2's printed limit {lims['stepped'] * 1e3:g} mm at v0 "
+            f"= {v0:g} m/s means {per_mm * 1e-3 * 1e3:.3g} m/s² per mm: below the 0.20 m/s² Sec. "
+            "3.3 reaches at 3.75 m/s with 1 mm, as the increase with velocity requires",
             claim="S33-reaches-limit",
         )
     )
@@ -347,9 +367,8 @@ def sec32_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             paper=gb.values[0].si,
             unit="m/s²",
             verdict="not determined",
-            explanation="an external standard (GB/T 10058-2009); the text gives only the "
-            "citation; both "
-            "sections print the same 0.2/0.20 m/s²",
+            explanation="an external standard (GB/T 10058-2009); the text gives only the citation; "
+            "both sections print the same 0.2/0.20 m/s²",
             claim=gb.id,
         )
     )
@@ -381,8 +400,8 @@ def sec33_rows(tr: _paper.Transcription) -> list[ClaimRow]:
                 ours=f_dl,
                 unit="Hz",
                 verdict=agreement(fq.si, f_dl, tol),
-                explanation="f = v0/Delta_l (one step per bracket spacing) reproduces the "
-                "printed frequency",
+                explanation="f = v0/Delta_l (one step per bracket spacing) reproduces the printed "
+                "frequency",
                 claim=cl.id,
             )
         )
@@ -398,8 +417,7 @@ def sec33_rows(tr: _paper.Transcription) -> list[ClaimRow]:
                 unit="Hz",
                 verdict="inconsistent",
                 explanation=f"Eq. (7)'s period T_c = {sp.sstr(Tc)} gives f = v0/(4 Delta_l) = "
-                f"{f_tc:.4g} Hz: "
-                f"{fq.si / f_tc:.3g} times less than printed",
+                f"{f_tc:.4g} Hz: {fq.si / f_tc:.3g} times less than printed",
                 claim=cl.id,
             )
         )
@@ -457,8 +475,7 @@ def sec34_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             unit="rad",
             verdict="computed",
             explanation=f"L = {L0:g} m, lambda = 2 Delta_l: {2 * L0 / (2 * dl):.3g}π = 2 pi "
-            f"t0/T_a, inside the "
-            "printed range",
+            "t0/T_a, inside the printed range",
         )
     )
     return rows
@@ -484,8 +501,8 @@ def sec35_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             unit="N/m",
             verdict="agrees" if k2_in else "inconsistent",
             explanation=f"k2 = {k2.value:g} N/mm is "
-            f"{'the upper end' if k2.si == kr.value('k2_max').si else 'inside'}"
-            f" of {kr.value('k2_min').value:g}-{kr.value('k2_max').value:g} N/mm ('paper' is the "
+            f"{'the upper end' if k2.si == kr.value('k2_max').si else 'inside'} of "
+            f"{kr.value('k2_min').value:g}-{kr.value('k2_max').value:g} N/mm ('paper' is the "
             "range's upper end)"
             if k2_in
             else "Table 1's k2 is outside the range",
@@ -504,7 +521,7 @@ def sec35_rows(tr: _paper.Transcription) -> list[ClaimRow]:
                 ours=qc.si,
                 unit="N/m",
                 verdict="inconsistent" if qe.si != qc.si else "agrees",
-                explanation=f"the text prints N/m, Fig. 15's caption and the computed range "
+                explanation="the text prints N/m, Fig. 15's caption and the computed range "
                 f"{kr.value('k2_min').value:g}-{kr.value('k2_max').value:g} N/mm use N/mm: a units "
                 f"typo (factor {qc.si / qe.si:g}); read as N/mm the value is "
                 + ("inside" if inside else "outside")
@@ -551,8 +568,11 @@ SECTIONS: tuple[Callable[[_paper.Transcription], list[ClaimRow]], ...] = (
     deflection_rows,  # Eq. (15)
     t_section_rows,  # Eq. (16)
     table1_rows,  # Table 1 and masses
-    structural_rows,  # Sec. 3.1 (and the linearity of Sec. 3.2)
+    load_and_spacing_rows,
+    symmetric_structure_rows,  # Sec. 3.1
+    side_symmetry_rows,  # Sec. 3.1 (and the linearity of Sec. 3.2)
     sec32_rows,
+    sec32_limit_rows,
     sec33_rows,
     sec34_rows,
     sec35_rows,

@@ -72,8 +72,8 @@ def contact_formula_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             printed=tr.contact["eq12"].latex,
             unit="N",
             verdict="agrees" if ok12 else "differs",
-            explanation=f"nonzero solution F_r = {sp.sstr([sp.factor(x) for x in sol])}; "
-            f"printed {tr.contact['eq12'].rhs}",
+            explanation=f"nonzero solution F_r = {sp.sstr([sp.factor(x) for x in sol])}; printed "
+            f"{tr.contact['eq12'].rhs}",
         )
     )
     eps13 = sp.cancel(f["eq13"].subs(claim_symbol("beta"), 0))
@@ -88,8 +88,8 @@ def contact_formula_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             unit="1",
             verdict="agrees" if abs(ratio) == 1 else "differs",
             explanation=f"Eq. (13) at beta = 0 gives {sp.sstr(eps13)}, Eq. (14) uses "
-            f"{sp.sstr(eps14)} (ratio "
-            f"{sp.sstr(ratio)}): Eq. (14) takes the magnitude of a compressive (negative) strain",
+            f"{sp.sstr(eps14)} (ratio {sp.sstr(ratio)}): Eq. (14) takes the magnitude of a "
+            "compressive (negative) strain",
         )
     )
 
@@ -167,9 +167,9 @@ def strain_limit_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             ours=dx_lim,
             unit="m",
             verdict="computed",
-            explanation=f"Eq. (14): Delta_x = epsilon (r0 - r1) = 0.1 x "
-            f"{(cn[claim_symbol('r_0')] - cn[claim_symbol('r_1')]) * 1e3:g}"
-            f" mm; Eq. (14) in Eq. (12) makes F_r = K Delta_x^{sp.degree(Fdx, dx)} with K = "
+            explanation="Eq. (14): Delta_x = epsilon (r0 - r1) = 0.1 x "
+            f"{(cn[claim_symbol('r_0')] - cn[claim_symbol('r_1')]) * 1e3:g} mm; Eq. (14) in Eq. "
+            f"(12) makes F_r = K Delta_x^{sp.degree(Fdx, dx)} with K = "
             f"{float((Fdx / dx**2).subs(cn)):.4g} N/m^2 (the curve of Fig. 6)",
             claim="S24-preload",
         )
@@ -199,10 +199,8 @@ def roller_stiffness_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             unit="m",
             verdict="agrees" if abs(m_hertz / m_geo - 1) <= ABOUT else "differs",
             explanation=f"at F_r = {F_lim:.4g} N Eq. (11) gives m = {m_hertz * 1e3:.4g} mm; Eq. "
-            f"(13)'s range of "
-            f"beta implies the chord half-width r0 sin(acos(1 - Delta_x/r0)) = {m_geo * 1e3:.4g} "
-            f"mm "
-            f"at Delta_x = {dx_lim * 1e3:.3g} mm ('paper' is the Hertz value)",
+            "(13)'s range of beta implies the chord half-width r0 sin(acos(1 - Delta_x/r0)) = "
+            f"{m_geo * 1e3:.4g} mm at Delta_x = {dx_lim * 1e3:.3g} mm ('paper' is the Hertz value)",
         )
     )
     k1 = t1["k1"]
@@ -218,9 +216,8 @@ def roller_stiffness_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             ours=k_tan,
             unit="N/m",
             verdict="agrees" if abs(k_tan / k1.si - 1) <= ABOUT else "differs",
-            explanation=f"the linearized (tangent) contact stiffness is 2 F_r/Delta_x = "
-            f"{k_tan / 1e3:.4g} N/mm; "
-            "the paper does not say how k1 was obtained",
+            explanation="the linearized (tangent) contact stiffness is 2 F_r/Delta_x = "
+            f"{k_tan / 1e3:.4g} N/mm; the paper does not say how k1 was obtained",
         )
     )
     rows.append(
@@ -291,10 +288,9 @@ def deflection_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             ours=ratio_i,
             unit="1",
             verdict="inconsistent" if (ratio_p > 1) != (ratio_i > 1) else "agrees",
-            explanation=f"Eq. (15) makes w inversely proportional to I, so w_y/w_x must equal "
-            f"I_x/I_y = "
-            f"{ratio_i:.4g}: with I_y > I_x, w_y > w_x is impossible; the printed w_y/w_x = "
-            f"{ratio_p:.4g} is {ratio_p / ratio_i:.3g} x I_x/I_y (a decimal slip in w_y)",
+            explanation="Eq. (15) makes w inversely proportional to I, so w_y/w_x must equal "
+            f"I_x/I_y = {ratio_i:.4g}: with I_y > I_x, w_y > w_x is impossible; the printed "
+            f"w_y/w_x = {ratio_p:.4g} is {ratio_p / ratio_i:.3g} x I_x/I_y (a decimal slip in w_y)",
             claim="S24-deflections",
         )
     )
@@ -343,10 +339,9 @@ def t_section_rows(tr: _paper.Transcription) -> list[ClaimRow]:
             printed=tr.contact["eq16x"].latex,
             unit="m^4",
             verdict="agrees" if okx else "differs",
-            explanation=f"flange a x b on y in [0, b], web c x h on y in [b, b + h], both "
-            f"centred on x = 0: "
-            f"integral of x^2 dA = {sp.sstr(I_xx)}; so Eq. (16)'s I_x is the second moment about "
-            "the symmetry axis (the axis the flange width a is measured across)",
+            explanation="flange a x b on y in [0, b], web c x h on y in [b, b + h], both centred "
+            f"on x = 0: integral of x^2 dA = {sp.sstr(I_xx)}; so Eq. (16)'s I_x is the second "
+            "moment about the symmetry axis (the axis the flange width a is measured across)",
         )
     )
     rows.append(

@@ -220,8 +220,8 @@ def _eq1_combined_rows(a: Eq1Audit, rows: Sequence[sp.Expr]) -> list[EquationRow
                 derived=rows[i],
                 verdict=verdict_of(findings),
                 explanation=f"lines {', '.join(map(str, numbers))} read as one {_row_name(i)} "
-                f"equation "
-                "(their sum, the shared inertia term once); the implied matrices use this reading",
+                "equation (their sum, the shared inertia term once); the implied matrices use "
+                "this reading",
             )
         )
         for k, f in enumerate(findings, start=1):
@@ -229,9 +229,8 @@ def _eq1_combined_rows(a: Eq1Audit, rows: Sequence[sp.Expr]) -> list[EquationRow
                 EquationRow(
                     id=f"E1-L{lines}-{k}",
                     group="Eq. (1)",
-                    item=f"lines {lines}: "
-                    f"{'/'.join(sorted({TERM_KIND[v] for v in f.variables}))} term(s) "
-                    f"{variable_names(f.variables)}",
+                    item=f"lines {lines}: {'/'.join(sorted({TERM_KIND[v] for v in f.variables}))} "
+                    f"term(s) {variable_names(f.variables)}",
                     line=lines,
                     row=_row_name(i),
                     printed=f.printed,
@@ -257,8 +256,8 @@ def _eq1_missing_rows(a: Eq1Audit) -> list[EquationRow]:
                 printed="(no printed line)",
                 derived="",
                 verdict="missing line",
-                explanation=f"no printed line is closer to the {COORDINATE_NAMES[i]} equation "
-                f"than to another",
+                explanation=f"no printed line is closer to the {COORDINATE_NAMES[i]} equation than "
+                "to another",
             )
         )
     return recs
@@ -429,9 +428,8 @@ def _eq2_damping_rows(
             printed=" | ".join(eq2.R_tokens_latex),
             derived=f"{n}x{n} = {n * n} entries",
             verdict="illegible",
-            explanation=f"{len(eq2.R_tokens_latex)} tokens for {n * n} entries (the last cut "
-            f"off); {legible} "
-            f"placed. {_paper.R_PLACEMENT}",
+            explanation=f"{len(eq2.R_tokens_latex)} tokens for {n * n} entries (the last cut off); "
+            f"{legible} placed. {_paper.R_PLACEMENT}",
         )
     )
     for i in range(n):
@@ -452,7 +450,7 @@ def _eq2_damping_rows(
                         printed=_paper.ILLEGIBLE,
                         derived=d,
                         verdict="illegible",
-                        explanation=f"position not legible in the text; Eq. (1) implies "
+                        explanation="position not legible in the text; Eq. (1) implies "
                         f"{_sympy_text(ip)} ({iv})",
                     )
                 )
@@ -469,9 +467,8 @@ def _eq2_damping_rows(
                         printed=entry,
                         derived=d,
                         verdict=v,
-                        explanation=f"legible entry (token {i * n + j + 1} of the stream); Eq. "
-                        f"(1) implies "
-                        f"{_sympy_text(ip)} ({iv})",
+                        explanation=f"legible entry (token {i * n + j + 1} of the stream); Eq. (1) "
+                        f"implies {_sympy_text(ip)} ({iv})",
                     )
                 )
     return recs
@@ -492,8 +489,7 @@ def _eq2_missing_rows(tr: _paper.Transcription, lm: LinearModel) -> list[Equatio
             derived=lm.K.tolist(),
             verdict="missing in text" if eq2.K == _paper.MISSING else "illegible",
             explanation="the extracted text has no K; its entries get verdicts from what Eq. (1) "
-            "implies "
-            "(group 'implied by Eq. (1)')",
+            "implies (group 'implied by Eq. (1)')",
         )
     )
     Q = lm.Ku * u + lm.Cu * ud
@@ -507,9 +503,8 @@ def _eq2_missing_rows(tr: _paper.Transcription, lm: LinearModel) -> list[Equatio
             printed=eq2.Q,
             derived=list(Q),
             verdict="missing in text" if eq2.Q == _paper.MISSING else "illegible",
-            explanation="the extracted text has no Q(t) = Ku u + Cu u_dot; Ku and Cu get "
-            "verdicts from what "
-            "Eq. (1) implies",
+            explanation="the extracted text has no Q(t) = Ku u + Cu u_dot; Ku and Cu get verdicts "
+            "from what Eq. (1) implies",
         )
     )
     return recs
@@ -583,9 +578,10 @@ def _implied_records(a: Eq1Audit, lm: LinearModel, imp: dict[str, sp.Matrix]) ->
         if asym:
             i, j = asym[0]
             expl = (
-                f"{len(asym)} pair(s) differ, e.g. {name}[{COORDINATE_NAMES[i]},"
-                f"{COORDINATE_NAMES[j]}] = {_sympy_text(M[i, j])} but {name}[{COORDINATE_NAMES[j]},"
-                f"{COORDINATE_NAMES[i]}] = {_sympy_text(M[j, i])}; the derived {name} is "
+                f"{len(asym)} pair(s) differ, e.g. "
+                f"{name}[{COORDINATE_NAMES[i]},{COORDINATE_NAMES[j]}] = {_sympy_text(M[i, j])} but "
+                f"{name}[{COORDINATE_NAMES[j]},{COORDINATE_NAMES[i]}] = {_sympy_text(M[j, i])}; "
+                f"the derived {name} is "
                 + (
                     "symmetric, as it must be for masses, springs and dampers (it is a Hessian of "
                     "T, V or D)"

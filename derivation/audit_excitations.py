@@ -321,8 +321,8 @@ def _symbols_row(ex: _ParsedExcitation) -> ClaimRow:
     undefined = _undefined(exc)
     if undefined:
         problems.append(
-            f"undefined symbol(s) {', '.join(undefined)} (the period is "
-            f"{exc.period.lhs}, the amplitude H)"
+            f"undefined symbol(s) {', '.join(undefined)} (the period is {exc.period.lhs}, the "
+            "amplitude H)"
         )
     fname = ex.printed_delay_function
     if fname and fname != exc.defines:
@@ -380,8 +380,8 @@ def _single_range_rows(
             verdict="agrees",
             explanation="covers (0, oo)"
             + (
-                "; t = 0 itself is excluded by the open bracket, which is "
-                "harmless (u_2a is continuous, u_2a(0) = 0)"
+                "; t = 0 itself is excluded by the open bracket, which is harmless (u_2a is "
+                "continuous, u_2a(0) = 0)"
                 if lo_open
                 else ""
             ),
@@ -393,9 +393,9 @@ def _single_range_rows(
             printed=sp.sstr(p.rhs),
             unit="m",
             verdict="agrees",
-            explanation=f"{sp.sstr(p.rhs)} spans [-H, H]: peak-to-peak 2H, whereas the "
-            "triangular, stepped and pulsed models span [0, H] (peak-to-peak H); 'amplitude H' "
-            "means different things across Eqs. (5)-(8)",
+            explanation=f"{sp.sstr(p.rhs)} spans [-H, H]: peak-to-peak 2H, whereas the triangular, "
+            "stepped and pulsed models span [0, H] (peak-to-peak H); 'amplitude H' means "
+            "different things across Eqs. (5)-(8)",
         ),
     ]
 
@@ -544,10 +544,9 @@ def _bound_rows(ex: _ParsedExcitation, num: dict[sp.Symbol, float]) -> list[Clai
                 unit="s",
                 verdict="agrees" if Tb and abs(float(Tb[0]) - Tb_val) < 1e-12 else "differs",
                 explanation=f"{r.printed} equals {r.read_as} only for {exc.period.lhs} = "
-                f"{', '.join(map(sp.sstr, Tb))} s; at the paper's v0 = "
-                f"{num[v_0]} m/s and Delta_l = {num[claim_symbol('Delta_l')]} m, "
-                f"{exc.period.lhs} = {Tb_val:g} s: the printed 2 is {exc.period.lhs}/2 "
-                "in seconds, a substituted value",
+                f"{', '.join(map(sp.sstr, Tb))} s; at the paper's v0 = {num[v_0]} m/s and Delta_l "
+                f"= {num[claim_symbol('Delta_l')]} m, {exc.period.lhs} = {Tb_val:g} s: the printed "
+                f"2 is {exc.period.lhs}/2 in seconds, a substituted value",
             )
         )
     return rows
