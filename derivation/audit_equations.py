@@ -32,6 +32,7 @@ from elevib.derivation.audit_eq1 import (
 from elevib.derivation.audit_terms import (
     EQ1_SYMBOLS,
     TERM_KIND,
+    Finding,
     classify_entry,
     terms,
     variable_names,
@@ -185,23 +186,29 @@ def _eq1_line_rows(tr: _paper.Transcription, a: Eq1Audit) -> list[EquationRow]:
                 explanation=_line_explanation(la, a),
             )
         )
-        for k, f in enumerate(la.findings, start=1):
-            kinds = sorted({TERM_KIND[v] for v in f.variables})
-            recs.append(
-                EquationRow(
-                    id=f"E1-L{la.number}-{k}",
-                    group="Eq. (1)",
-                    item=f"line {la.number}: {'/'.join(kinds)} term(s) "
-                    f"{variable_names(f.variables)}",
-                    line=num,
-                    row=_row_name(la.row),
-                    printed=f.printed,
-                    derived=f.derived,
-                    verdict=f.verdict,
-                    explanation=f.explanation,
-                )
-            )
+        recs += _finding_rows(f"E1-L{la.number}", f"line {la.number}", num, la.row, la.findings)
     return recs
+
+
+def _finding_rows(
+    id_prefix: str, label: str, line: str, row: int | None, findings: Sequence[Finding]
+) -> list[EquationRow]:
+    """One row per finding of a line (or of a combined reading), ids ``<id_prefix>-1, -2, ...``."""
+    return [
+        EquationRow(
+            id=f"{id_prefix}-{k}",
+            group="Eq. (1)",
+            item=f"{label}: {'/'.join(sorted({TERM_KIND[v] for v in f.variables}))} term(s) "
+            f"{variable_names(f.variables)}",
+            line=line,
+            row=_row_name(row),
+            printed=f.printed,
+            derived=f.derived,
+            verdict=f.verdict,
+            explanation=f.explanation,
+        )
+        for k, f in enumerate(findings, start=1)
+    ]
 
 
 def _eq1_combined_rows(a: Eq1Audit, rows: Sequence[sp.Expr]) -> list[EquationRow]:
@@ -224,21 +231,7 @@ def _eq1_combined_rows(a: Eq1Audit, rows: Sequence[sp.Expr]) -> list[EquationRow
                 "this reading",
             )
         )
-        for k, f in enumerate(findings, start=1):
-            recs.append(
-                EquationRow(
-                    id=f"E1-L{lines}-{k}",
-                    group="Eq. (1)",
-                    item=f"lines {lines}: {'/'.join(sorted({TERM_KIND[v] for v in f.variables}))} "
-                    f"term(s) {variable_names(f.variables)}",
-                    line=lines,
-                    row=_row_name(i),
-                    printed=f.printed,
-                    derived=f.derived,
-                    verdict=f.verdict,
-                    explanation=f.explanation,
-                )
-            )
+        recs += _finding_rows(f"E1-L{lines}", f"lines {lines}", lines, i, findings)
     return recs
 
 
