@@ -303,34 +303,40 @@ def _eq2_records(
     tr: _paper.Transcription, lm: LinearModel, imp: dict[str, sp.Matrix]
 ) -> list[EquationRow]:
     """The rows of Eq. (2): P and M, R entry by entry, and the K and Q the text lacks."""
-    return _eq2_mass_rows(tr, lm, imp) + _eq2_damping_rows(tr, lm, imp) + _eq2_missing_rows(tr, lm)
+    return (
+        [_eq2_vector_row(tr)]
+        + _eq2_mass_rows(tr, lm, imp)
+        + _eq2_damping_rows(tr, lm, imp)
+        + _eq2_missing_rows(tr, lm)
+    )
+
+
+def _eq2_vector_row(tr: _paper.Transcription) -> EquationRow:
+    """The variable vector P of Eq. (2) against the derived row order."""
+    eq2 = tr.eq2
+    verdict = "agrees" if tuple(eq2.P) == COORDINATE_NAMES else "wrong index"
+    return EquationRow(
+        id="E2-P",
+        group="Eq. (2)",
+        item="P",
+        line="",
+        row="",
+        printed="[" + ", ".join(eq2.P) + "]^T",
+        derived="[" + ", ".join(COORDINATE_NAMES) + "]^T",
+        verdict=verdict,
+        explanation="the variable vector, in the order of the derived rows"
+        if verdict == "agrees"
+        else "the printed variable vector differs from the derived order",
+    )
 
 
 def _eq2_mass_rows(
     tr: _paper.Transcription, lm: LinearModel, imp: dict[str, sp.Matrix]
 ) -> list[EquationRow]:
-    """The variable vector P and the mass matrix M of Eq. (2)."""
+    """The mass matrix M of Eq. (2): its dimension, diagonal and off-diagonal entries."""
     recs: list[EquationRow] = []
     eq2 = tr.eq2
     n = len(COORDINATE_NAMES)
-    verdict = "agrees" if tuple(eq2.P) == COORDINATE_NAMES else "wrong index"
-    recs.append(
-        EquationRow(
-            id="E2-P",
-            group="Eq. (2)",
-            item="P",
-            line="",
-            row="",
-            printed="[" + ", ".join(eq2.P) + "]^T",
-            derived="[" + ", ".join(COORDINATE_NAMES) + "]^T",
-            verdict=verdict,
-            explanation="the variable vector, in the order of the derived rows"
-            if verdict == "agrees"
-            else "the printed variable vector differs from the derived order",
-        )
-    )
-
-    # M
     m = len(eq2.M_diag)
     recs.append(
         EquationRow(
@@ -504,6 +510,15 @@ def _eq2_missing_rows(tr: _paper.Transcription, lm: LinearModel) -> list[Equatio
 
 
 def _implied_records(a: Eq1Audit, lm: LinearModel, imp: dict[str, sp.Matrix]) -> list[EquationRow]:
+    """The matrices the printed Eq. (1) implies: entry by entry, then their symmetry."""
+    recs, verdicts = _implied_entry_rows(a, lm, imp)
+    return recs + _implied_symmetry_rows(lm, imp, verdicts)
+
+
+def _implied_entry_rows(
+    a: Eq1Audit, lm: LinearModel, imp: dict[str, sp.Matrix]
+) -> tuple[list[EquationRow], dict[str, dict[tuple[int, int], str]]]:
+    """A row per nonzero implied entry (and one for the zeros of each matrix); the verdicts."""
     recs: list[EquationRow] = []
     cols = {"M": qdd, "R": qd, "K": q, "Ku": u, "Cu": ud}
     per_row = row_findings(a)
@@ -559,6 +574,14 @@ def _implied_records(a: Eq1Audit, lm: LinearModel, imp: dict[str, sp.Matrix]) ->
                 explanation=f"{agree_zero} entries are zero in both",
             )
         )
+    return recs, verdicts
+
+
+def _implied_symmetry_rows(
+    lm: LinearModel, imp: dict[str, sp.Matrix], verdicts: dict[str, dict[tuple[int, int], str]]
+) -> list[EquationRow]:
+    """Are the implied M, R, K symmetric, as masses, springs and dampers make them?"""
+    recs: list[EquationRow] = []
     for name in ("M", "R", "K"):
         M = imp[name]
         asym = [
