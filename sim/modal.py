@@ -87,15 +87,22 @@ class Mode:
     node_height: float
 
     def as_record(self) -> dict[str, object]:
-        """The scalar fields as a plain dict (a table row)."""
+        """The mode as a plain dict (a table row, the one shape every caller uses).
+
+        Keys: ``index`` (from 0), ``number`` (from 1, as tables print it), ``name``,
+        ``f_undamped``, ``f_natural``, ``f_damped`` [Hz], ``zeta``,
+        ``shape`` (list of 6 floats, x [m] theta [rad] x1..x4 [m] per unit), ``node_height`` [m].
+        """
         return {
             "index": self.index,
+            "number": self.index + 1,
             "name": self.name,
-            "f_undamped_Hz": self.f_undamped,
-            "f_natural_Hz": self.f_natural,
-            "f_damped_Hz": self.f_damped,
+            "f_undamped": self.f_undamped,
+            "f_damped": self.f_damped,
+            "f_natural": self.f_natural,
             "zeta": self.zeta,
-            "node_height_m": self.node_height,
+            "shape": [float(v) for v in np.real(self.shape)],
+            "node_height": self.node_height,
         }
 
 
@@ -255,6 +262,13 @@ def modes(params: Parameters) -> list[Mode]:
     -------
     list of Mode
         See :class:`Mode`; ``[m.as_record() for m in modes(p)]`` is a table.
+
+    Examples
+    --------
+    >>> from elevib.sim.params import load_parameters
+    >>> first = modes(load_parameters())[0]
+    >>> round(first.f_undamped, 3), first.as_record()["shape"][:2] == list(first.shape[:2])
+    (2.083, True)
     """
     M = _kernels.linear_matrices(*params.kernel_args())[0]
     f, phi = undamped_modes(params)
