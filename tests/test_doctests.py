@@ -15,6 +15,8 @@ MODULES = (
     "elevib.sim.params",
     "elevib.sim.modal",
     "elevib.sim.run",
+    "elevib.sim.curves",
+    "elevib.sim.estimates",
     "elevib.derivation",
     "elevib.derivation.audit",
     "elevib.derivation.audit_terms",
@@ -25,10 +27,14 @@ MODULES = (
     "elevib.derivation.audit_contact",
     "elevib.derivation.audit_claims",
     "elevib.derivation.equations",
+    "elevib.derivation.verdicts",
+    "elevib.derivation.errata",
     "elevib.reports",
     "elevib.reports.mathml",
     "elevib.reports.audit_tables",
     "elevib.reports.pipeline",
+    "elevib.reports.vocabulary",
+    "elevib.reports.headline",
 )
 
 
