@@ -138,7 +138,7 @@ def _parser() -> argparse.ArgumentParser:
 # Subcommands that live in a module of their own.  Each module defines ``register(add)``, which
 # adds its parsers with ``add(name, help, examples)`` (keep that module's imports light: it is
 # imported on every call of ``elevib``), and ``COMMANDS``, ``{name: run(args) -> int}``.
-SUBCOMMAND_MODULES: tuple[str, ...] = ()
+SUBCOMMAND_MODULES: tuple[str, ...] = ("elevib.reports.cmd_ride",)
 
 
 def _subcommand_modules():

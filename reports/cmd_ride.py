@@ -1,0 +1,111 @@
+"""``elevib ride FILE``: ISO 18738-1 ride-quality analysis of a measured recording.
+
+Reads a PMT EVA text export or a CSV file (:mod:`sim.recording`, format from the content),
+runs :func:`sim.ride.analyse` and prints a summary, or with ``--json`` the result as JSON; with
+``--out DIR`` also writes ``DIR/ride.json``, ``DIR/ride.md``, ``DIR/ride.html`` and
+``DIR/figures/ride_*.png|svg`` (offline: no network, figures beside the page).
+
+JSON keys (SI units)
+--------------------
+``file``, ``format`` ("eva"/"csv"), ``fs`` [Hz], ``n_samples``, ``duration`` [s],
+``direction`` ("up"/"down"), ``v_max`` [m/s], ``distance`` [m] (travel), ``a_max``, ``d_max``
+[m/s^2], ``jerk_max`` [m/s^3], ``motion_s`` [start, stop] and ``constant_speed_s`` [start,
+stop] [s], ``offset_z`` [m/s^2, before and after the motion]; ``axes.{x,y,z}``:
+``weighting`` ("Wd"/"Wk"), ``direction``, ``region`` ("motion"/"constant_speed"),
+``region_s``, ``max_pk_pk`` [m/s^2], ``max_pk_pk_at_s`` (the two peaks), ``a95_pk_pk``
+[m/s^2], ``n_pk_pk``, ``limits`` {max, a95} and ``verdict`` {max, a95} ("pass"/"fail");
+``sound`` (null without a noise column) {``max_dBA``, ``laeq_dBA``, ``region``}; ``pass``
+(every verdict passes); ``definitions`` (how each number is computed).
+
+A wrong or truncated file: one line naming the file, the line and the problem, exit status 2,
+nothing written.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+EXAMPLES = (
+    "  elevib ride recording.txt                 # PMT EVA text export\n"
+    "  elevib ride ride.csv --json               # CSV: t [s], ax, ay, az [m/s2 or mg]\n"
+    "  elevib ride recording.txt --out ride-report"
+)
+
+
+def register(add) -> None:
+    """Add the ``ride`` parser."""
+    p = add(
+        "ride", "ISO 18738-1 ride quality of a measured recording (EVA export or CSV)", EXAMPLES
+    )
+    p.add_argument("file", type=Path, help="recording: PMT EVA text export or CSV")
+    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    p.add_argument("--out", type=Path, help="folder for ride.html, ride.md, ride.json, figures")
+
+
+def _text(s: dict) -> str:
+    lines = [
+        f"{s['file']} ({s['format']}, {s['fs']:g} Hz, {s['duration']:.2f} s): {s['direction']}, "
+        f"v_max {s['v_max']:.3f} m/s, travel {s['distance']:.2f} m",
+        f"  a_max {s['a_max']:.3f} m/s^2, d_max {s['d_max']:.3f} m/s^2, "
+        f"jerk_max {s['jerk_max']:.3f} m/s^3; constant speed "
+        f"{s['constant_speed_s'][0]:.2f}-{s['constant_speed_s'][1]:.2f} s",
+    ]
+    for name, a in s["axes"].items():
+        lines.append(
+            f"  {name} ({a['weighting']}, {a['region'].replace('_', ' ')}): max pk-pk "
+            f"{a['max_pk_pk']:.4f} m/s^2 (limit {a['limits']['max']:.2f}: {a['verdict']['max']}), "
+            f"A95 {a['a95_pk_pk']:.4f} m/s^2 (limit {a['limits']['a95']:.2f}: "
+            f"{a['verdict']['a95']})"
+        )
+    if s["sound"]:
+        lines.append(
+            f"  sound (constant speed): max {s['sound']['max_dBA']:.1f} dBA, "
+            f"L_Aeq {s['sound']['laeq_dBA']:.1f} dBA"
+        )
+    lines.append(f"  GB/T 10058: {'all limits met' if s['pass'] else 'LIMIT EXCEEDED'}")
+    return "\n".join(lines)
+
+
+def write_page(summary: dict, mo, axes, out: Path) -> Path:
+    """Write ``ride.json``, the figures, ``ride.md`` and ``ride.html`` into ``out``."""
+    from elevib.reports.io import write_json, write_text
+    from elevib.reports.render import _tidy, environment
+    from elevib.reports.ride_figures import write_ride_figures
+
+    figures = write_ride_figures(summary, mo, axes, out)
+    ctx = {"s": summary, "figures": figures}
+    md = environment(False).get_template("ride.md.j2").render(**ctx)
+    html = environment(True).get_template("ride.html.j2").render(**ctx)
+    write_json(out / "ride.json", summary)
+    write_text(out / "ride.md", _tidy(md))
+    return write_text(out / "ride.html", _tidy(html))
+
+
+def cmd_ride(args) -> int:
+    from elevib.reports.io import clean
+    from elevib.sim.recording import read
+    from elevib.sim.ride import analyse
+
+    if args.out is not None and args.out.exists() and not args.out.is_dir():
+        raise ValueError(f"--out {args.out}: exists and is not a folder")
+    rec = read(args.file)
+    if args.verbose:
+        print(
+            f"elevib ride: {args.file}: {rec.format}, {rec.n} samples at {rec.fs:g} Hz",
+            file=sys.stderr,
+        )
+    summary, mo, axes = analyse(rec)
+    if args.json:
+        print(json.dumps(clean(summary), indent=1, sort_keys=True, ensure_ascii=False))
+    else:
+        print(_text(summary))
+    if args.out is not None:
+        page = write_page(summary, mo, axes, args.out)
+        if not args.quiet and not args.json:
+            print(f"  page: {page}")
+    return 0
+
+
+COMMANDS = {"ride": cmd_ride}

@@ -1,0 +1,121 @@
+"""The figures of an ``elevib ride`` page: weighted time histories, motion, spectra.
+
+Drawn with the report's style and deterministic writers (:mod:`reports.figures`); every number
+comes from :func:`sim.ride.analyse`.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+import numpy as np
+from matplotlib.figure import Figure
+
+from elevib.reports.figures import STYLE, _figure, _freeze_layout, envelope, write_figure
+from elevib.sim.ride import AxisResult, Motion, spectrum
+
+AXIS_COLORS = {"x": "#0072B2", "y": "#009E73", "z": "#D55E00"}
+REGION = {"color": "#F0E442", "alpha": 0.25, "zorder": 0}
+
+
+def _axes_figure(summary: dict, axes: dict[str, AxisResult], fs: float) -> Figure:
+    fig = _figure((7.0, 6.4))
+    subs = fig.subplots(3, 1, sharex=True)
+    for ax, name in zip(subs, "xyz", strict=True):
+        res, info = axes[name], summary["axes"][name]
+        t = np.arange(res.weighted.size) / fs
+        te, ye = envelope(t, res.weighted)
+        ax.plot(te, ye, color=AXIS_COLORS[name], lw=0.7)
+        ax.axvspan(
+            *info["region_s"], label=f"evaluated ({info['region'].replace('_', ' ')})", **REGION
+        )
+        i, j = res.max_at
+        if info["n_pk_pk"]:
+            ax.plot(
+                [t[i], t[j]],
+                [res.weighted[i], res.weighted[j]],
+                "kv-",
+                ms=5,
+                lw=1.0,
+                label=f"max pk-pk {info['max_pk_pk']:.3f} m/s² at {t[i]:.2f} s",
+            )
+        ax.set_ylabel(f"{name}, {info['weighting']} [m/s²]")
+        ax.set_title(
+            f"{name}: max pk-pk {info['max_pk_pk']:.3f} (limit {info['limits']['max']:.2f}, "
+            f"{info['verdict']['max']}), A95 {info['a95_pk_pk']:.3f} m/s² "
+            f"(limit {info['limits']['a95']:.2f}, {info['verdict']['a95']})",
+            fontsize=9,
+        )
+        ax.legend(loc="upper right", fontsize=8)
+    subs[-1].set_xlabel("time [s]")
+    return fig
+
+
+def _motion_figure(summary: dict, mo: Motion, fs: float) -> Figure:
+    fig = _figure((7.0, 6.0))
+    subs = fig.subplots(3, 1, sharex=True)
+    t = np.arange(mo.v.size) / fs
+    sign = 1.0 if mo.direction == "up" else -1.0
+    rows = (
+        (sign * mo.a_lp, "acceleration (10 Hz) [m/s²]"),
+        (mo.v, "velocity [m/s]"),
+        (mo.s, "distance [m]"),
+    )
+    for ax, (y, label) in zip(subs, rows, strict=True):
+        ax.plot(*envelope(t, y), color="0.15", lw=0.9)
+        ax.axvspan(*summary["constant_speed_s"], label="constant speed", **REGION)
+        for x in summary["motion_s"]:
+            ax.axvline(x, color="0.4", ls="--", lw=0.8)
+        ax.set_ylabel(label)
+    subs[0].legend(loc="upper right", fontsize=8)
+    subs[0].set_title(
+        f"{mo.direction}: v_max {summary['v_max']:.3f} m/s, travel {summary['distance']:.2f} m, "
+        f"a_max {summary['a_max']:.3f}, d_max {summary['d_max']:.3f} m/s², "
+        f"jerk {summary['jerk_max']:.2f} m/s³",
+        fontsize=9,
+    )
+    subs[-1].set_xlabel("time [s] (dashed: motion start and stop)")
+    return fig
+
+
+def _spectra_figure(summary: dict, axes: dict[str, AxisResult], fs: float) -> Figure:
+    fig = _figure((7.0, 4.0))
+    ax = fig.add_subplot()
+    for name in "xyz":
+        res = axes[name]
+        i0, i1 = res.region
+        f, amp = spectrum(res.weighted[i0 : i1 + 1], fs)
+        keep = f > 0
+        ax.loglog(
+            f[keep],
+            np.maximum(amp[keep], 1e-9),
+            color=AXIS_COLORS[name],
+            lw=1.0,
+            label=f"{name} ({summary['axes'][name]['weighting']})",
+        )
+    ax.set_xlabel("frequency [Hz]")
+    ax.set_ylabel("weighted amplitude [m/s² rms]")
+    ax.set_title("Spectra of the weighted axes over their evaluation regions", fontsize=9)
+    ax.legend(loc="upper right", fontsize=8)
+    return fig
+
+
+def write_ride_figures(
+    summary: dict, mo: Motion, axes: dict[str, AxisResult], out: Path
+) -> dict[str, str]:
+    """Draw and write the three figures into ``out/figures``; returns name -> PNG path
+    relative to ``out``."""
+    fs = summary["fs"]
+    makers = {
+        "ride_axes": lambda: _axes_figure(summary, axes, fs),
+        "ride_motion": lambda: _motion_figure(summary, mo, fs),
+        "ride_spectra": lambda: _spectra_figure(summary, axes, fs),
+    }
+    paths = {}
+    for name, make in makers.items():
+        with matplotlib.rc_context(STYLE):
+            fig = _freeze_layout(make())
+        write_figure(fig, Path(out) / "figures" / name)
+        paths[name] = f"figures/{name}.png"
+    return paths
