@@ -29,8 +29,9 @@ endif
 DERIVATION := $(wildcard derivation/*.py)
 SIM        := $(wildcard sim/*.py) sim/data/table1.toml
 TEMPLATES  := $(wildcard templates/*.j2)
-DATA_NAMES := table1 contact fig8 fig9 fig10 fig11 fig12 fig13 fig14 modes frf hypotheses printed
-FIG_NAMES  := fig6 fig8 fig9 fig10 fig11 fig12 fig13 fig14 modes frf
+DATA_NAMES := table1 contact fig8 fig9 fig10 fig11 fig12 fig13 fig14 modes frf hypotheses printed \
+              instrument
+FIG_NAMES  := fig6 fig8 fig9 fig10 fig11 fig12 fig13 fig14 modes frf fig10_instrument
 DATA       := $(DATA_NAMES:%=$(OUT)/data/%.json)
 FIGS       := $(FIG_NAMES:%=$(OUT)/figures/%.png)
 AUDIT      := build/tables/audit_equations.csv build/tables/audit_claims.csv
@@ -96,11 +97,13 @@ $(OUT)/data/%.json: $(SIM) reports/compute.py reports/io.py $(PARAMS_DEP) | $(ST
 	$(PY) -m elevib.reports.compute $* $(PARAMS_ARG) --out $(OUT)
 
 $(OUT)/data/printed.json: $(DERIVATION) reports/printed_model.py
+$(OUT)/data/instrument.json: reports/instrument_results.py
 
 $(OUT)/data/derivation.json: $(DERIVATION) reports/derivation_doc.py reports/io.py | $(STAMP)
 	$(PY) -m elevib.reports.derivation_doc --out $(OUT)
 
 $(OUT)/results.json: $(DATA) $(OUT)/data/derivation.json $(AUDIT) reports/results.py \
+                     reports/instrument_results.py \
                      $(PARAMS_DEP) | $(STAMP)
 	$(PY) -m elevib.reports.results --out $(OUT) $(PARAMS_ARG) --audit build/tables
 

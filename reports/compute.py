@@ -503,6 +503,13 @@ def compute_printed(p: Parameters, s: Settings) -> dict:
     return run(p, s)
 
 
+def compute_instrument(p: Parameters, s: Settings) -> dict:
+    """The instrument reading (:mod:`reports.instrument_results`)."""
+    from elevib.reports.instrument_results import compute_instrument as run
+
+    return run(p, s)
+
+
 TARGETS: dict[str, Callable] = {
     "table1": compute_table1,
     "contact": compute_contact,
@@ -517,6 +524,7 @@ TARGETS: dict[str, Callable] = {
     "frf": compute_frf,
     "hypotheses": compute_hypotheses,
     "printed": compute_printed,
+    "instrument": compute_instrument,
 }
 SERIES_TARGETS = ("fig8", "fig9")
 

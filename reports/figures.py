@@ -761,6 +761,80 @@ def plot_frf(data_dir: Path) -> Figure:
     return fig
 
 
+@_styled
+def plot_fig10_instrument(data_dir: Path) -> Figure:
+    """Fig. 10, as an instrument reads it: Wd-weighted ISO 18738-1 max peak-to-peak and A95 at
+    the floor in steady running against H, with both GB/T 10058 limits and the limit amplitudes
+    (a); the times of the paper-literal record's max and min (b).  Reads ``instrument.json``.
+    """
+    d = read_json(data_dir / "instrument.json")
+    models = [m for m in EXCITATIONS if m in d["per_mm"]]
+    fig = _figure((6.5, 6.4))
+    ax, bx = fig.subplots(2, 1, height_ratios=(2.2, 1))
+    hmax = 3.5
+    h = np.array([0.0, hmax])
+    for m in models:
+        c, r = MODEL_COLORS[m], d["per_mm"][m]
+        ax.plot(h, r["max_pk_pk"] * h, "-", color=c, label=f"{m}: max pk-pk")
+        ax.plot(h, r["a95_pk_pk"] * h, ls=(0, (1, 1.5)), color=c, lw=2.0)
+        for key, lim, mk in (("max", d["limits"]["max"], "D"), ("a95", d["limits"]["a95"], "o")):
+            x = d["limit_mm"][m][key]
+            if x <= hmax:
+                ax.plot([x], [lim], mk, color=c, ms=6, mec="k", mew=0.6, zorder=5)
+                ax.annotate(
+                    f"{x:.2f}",
+                    (x, lim),
+                    xytext=(4, -11) if key == "max" else (-5, 4),
+                    textcoords="offset points",
+                    ha="left" if key == "max" else "right",
+                    color=c,
+                    fontsize=8,
+                    fontweight="bold",
+                )
+    off = [
+        f"{m} {d['limit_mm'][m]['governing']:.1f} mm"
+        for m in models
+        if d["limit_mm"][m]["governing"] > hmax
+    ]
+    if off:
+        _note(ax, "limit amplitude off scale: " + ", ".join(off), loc="lower right", fontsize=8)
+    for key, ls in (("max", (0, (6, 3))), ("a95", (0, (2, 2)))):
+        ax.axhline(
+            d["limits"][key],
+            color="0.15",
+            ls=ls,
+            lw=1.1,
+            label=f"GB/T 10058 {'max' if key == 'max' else 'A95'} limit "
+            f"{d['limits'][key]:.2f} m/s²",
+        )
+    ax.set_xlim(0, hmax)
+    ax.set_ylim(0, 0.45)
+    ax.set_xlabel("excitation amplitude H [mm]")
+    ax.set_ylabel("Wd-weighted peak-to-peak [m/s²]")
+    ax.set_title(
+        f"(a) floor h = {d['height_m']:g} m, steady running, Wd; solid: max, dotted: A95",
+        fontsize=9,
+    )
+    ax.legend(loc="upper left", fontsize=8, ncol=2)
+    for i, m in enumerate(models):
+        t = d["extreme_times_s"][m]
+        bx.plot([t["max"]], [i], "^", color=MODEL_COLORS[m], ms=8, mec="k", mew=0.5)
+        bx.plot([t["min"]], [i], "v", color=MODEL_COLORS[m], ms=8, mec="k", mew=0.5)
+        bx.annotate(
+            f"max {t['max']:.3f} s, min {t['min']:.3f} s",
+            (max(t.values()), i),
+            xytext=(8, -3),
+            textcoords="offset points",
+            fontsize=8,
+        )
+    bx.set_yticks(range(len(models)), models)
+    bx.set_ylim(-0.6, len(models) - 0.4)
+    bx.set_xlim(-0.2, d["duration_s"] / 2)
+    bx.set_xlabel("time of the literal record's max (▲) and min (▼) [s] (centroid, from rest)")
+    bx.set_title("(b) where the paper-literal max - min comes from", fontsize=9)
+    return fig
+
+
 #: Figure name -> plot function.
 FIGURES: dict[str, Callable[[Path], Figure]] = {
     "fig6": plot_fig6,
@@ -773,6 +847,7 @@ FIGURES: dict[str, Callable[[Path], Figure]] = {
     "fig14": plot_fig14,
     "modes": plot_modes,
     "frf": plot_frf,
+    "fig10_instrument": plot_fig10_instrument,
 }
 
 
@@ -877,6 +952,7 @@ __all__ = [
     "plot_fig8",
     "plot_fig9",
     "plot_fig10",
+    "plot_fig10_instrument",
     "plot_fig11",
     "plot_fig12",
     "plot_fig13",

@@ -43,6 +43,7 @@ from pathlib import Path
 
 import numpy as np
 
+from elevib.reports.instrument_results import section as instrument_section
 from elevib.reports.io import read_json, write_json
 
 VERDICTS = ("agrees", "close", "differs", "not reproducible", "input", "not a number")
@@ -490,6 +491,7 @@ def build(out_dir: Path, params_file: str | None, audit_dir: Path) -> Path:
     r["claims"] = _claims()
     r["best_hypothesis"] = hypothesis_scores(r)
     r["figures"] = {f: {"png": f"figures/{f}.png", "svg": f"figures/{f}.svg"} for f in FIGURES}
+    r["instrument"] = instrument_section(read_json(out_dir / "data" / "instrument.json"))
     s = Settings()
     r["meta"] = {
         "params_file": params_file or "sim/data/table1.toml (Table 1)",
