@@ -96,7 +96,10 @@ def cmd_ride(args) -> int:
             f"elevib ride: {args.file}: {rec.format}, {rec.n} samples at {rec.fs:g} Hz",
             file=sys.stderr,
         )
-    summary, mo, axes = analyse(rec)
+    try:
+        summary, mo, axes = analyse(rec)
+    except ValueError as e:  # a readable file whose content is not a ride
+        raise ValueError(f"{args.file}: {e}") from None
     if args.json:
         print(json.dumps(clean(summary), indent=1, sort_keys=True, ensure_ascii=False))
     else:

@@ -12,7 +12,8 @@ Agg for raster output, fixed style (:data:`STYLE`: matplotlib's bundled DejaVu S
 paths in SVG, fixed SVG hash salt), fixed size and dpi, and no creator, date or software
 metadata, so the same data give the same bytes.  Files are written atomically.
 
-This is the only module of the project that imports matplotlib.
+This module and :mod:`reports.ride_figures` (which draws with its style and writers) are
+the only modules of the project that import matplotlib.
 """
 
 from __future__ import annotations

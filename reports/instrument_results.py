@@ -105,6 +105,11 @@ def section(data: dict) -> dict:
         m: "A95" if data["limit_mm"][m]["a95"] <= data["limit_mm"][m]["max"] else "max"
         for m in data["models"]
     }
+    out["a95_is_max"] = [
+        m
+        for m in data["models"]
+        if abs(data["per_mm"][m]["a95_pk_pk"] / data["per_mm"][m]["max_pk_pk"] - 1) < 1e-6
+    ]
     out["extreme_kind"] = {
         m: {k: "start-up" if t < KICK_S else "later" for k, t in data["extreme_times_s"][m].items()}
         for m in data["models"]

@@ -82,18 +82,22 @@ def _motion_figure(summary: dict, mo: Motion, fs: float) -> Figure:
 def _spectra_figure(summary: dict, axes: dict[str, AxisResult], fs: float) -> Figure:
     fig = _figure((7.0, 4.0))
     ax = fig.add_subplot()
+    top = 0.0
     for name in "xyz":
         res = axes[name]
         i0, i1 = res.region
         f, amp = spectrum(res.weighted[i0 : i1 + 1], fs)
         keep = f > 0
+        top = max(top, float(np.max(amp[keep])))
         ax.loglog(
             f[keep],
-            np.maximum(amp[keep], 1e-9),
+            amp[keep],
             color=AXIS_COLORS[name],
             lw=1.0,
             label=f"{name} ({summary['axes'][name]['weighting']})",
         )
+    if top > 0:
+        ax.set_ylim(top * 1e-4, top * 2)  # four decades below the largest line
     ax.set_xlabel("frequency [Hz]")
     ax.set_ylabel("weighted amplitude [m/s² rms]")
     ax.set_title("Spectra of the weighted axes over their evaluation regions", fontsize=9)

@@ -333,9 +333,9 @@ def analyse(rec: Recording) -> tuple[dict, Motion, dict[str, AxisResult]]:
 
 
 def spectrum(y: FloatArray, fs: float) -> tuple[FloatArray, FloatArray]:
-    """Amplitude spectrum (Welch, Hann, 50 % overlap, about 1 s segments) [m/s^2 rms per bin]."""
+    """Amplitude spectrum (Welch, Hann, 50 % overlap, about 8 s segments) [m/s^2 rms per bin]."""
     from scipy import signal
 
-    nper = int(min(y.size, max(64, 2 ** round(math.log2(fs)))))
+    nper = int(min(y.size, max(64, 2 ** round(math.log2(8 * fs)))))
     f, p = signal.welch(y, fs=fs, nperseg=nper, scaling="spectrum")
     return f, np.sqrt(p)

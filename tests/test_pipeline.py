@@ -67,6 +67,7 @@ def test_results_json_validates(built):
         "claims",
         "best_hypothesis",
         "figures",
+        "instrument",
     ):
         assert key in r, key
     assert {row["claim_id"] for row in r["headline"]} == {c.id for c in CLAIMS}

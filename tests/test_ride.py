@@ -223,6 +223,14 @@ def test_bad_recordings_one_line_exit_2_nothing_written(tmp_path, capsys, text, 
         parse(text, "x")
 
 
+def test_a_recording_without_motion_is_refused(tmp_path, capsys):
+    f = tmp_path / "still.txt"
+    f.write_text("EVA\n256\n" + "0.1 0.2 0.0 40\n" * 2000)
+    assert main(["ride", str(f), "--json"]) == 2
+    err = capsys.readouterr().err
+    assert str(f) in err and "motion" in err and len(err.strip().splitlines()) == 1
+
+
 def test_csv_not_uniform_names_the_line():
     rows = "".join(f"{i * 0.01 if i != 30 else 0.305:.4f},0,0,0\n" for i in range(40))
     with pytest.raises(RecordingError, match=r"line 32: .*not uniformly sampled"):
