@@ -96,7 +96,7 @@ def compute_instrument(p: Parameters, s: Settings) -> dict:
 
 def section(data: dict) -> dict:
     """The ``instrument`` entry of ``results.json``: the data file, plus what the words need
-    (ratios, which extremes are the start-up kick, the figure's paths)."""
+    (ratios, which extremes are the start-up kick, which limit governs)."""
     out = dict(data)
     out["ratio_to_literal"] = {
         m: data["limit_mm"][m]["governing"] / data["limit_mm"][m]["literal"] for m in data["models"]
@@ -119,5 +119,4 @@ def section(data: dict) -> dict:
     ]
     out["spike_models"] = [m for m in data["models"] if "later" in out["extreme_kind"][m].values()]
     out["kick_s"] = KICK_S
-    out["figure"] = {"png": "figures/fig10_instrument.png", "svg": "figures/fig10_instrument.svg"}
     return out

@@ -49,7 +49,19 @@ from elevib.reports.io import read_json, write_json
 VERDICTS = ("agrees", "close", "differs", "not reproducible", "input", "not a number")
 #: Relative tolerance for "agrees", and for "close".
 AGREE, CLOSE = 0.05, 0.15
-FIGURES = ("fig6", "fig8", "fig9", "fig10", "fig11", "fig12", "fig13", "fig14", "modes", "frf")
+FIGURES = (
+    "fig6",
+    "fig8",
+    "fig9",
+    "fig10",
+    "fig11",
+    "fig12",
+    "fig13",
+    "fig14",
+    "modes",
+    "frf",
+    "fig10_instrument",
+)
 DATA = (
     "table1",
     "contact",
@@ -64,6 +76,7 @@ DATA = (
     "frf",
     "hypotheses",
     "printed",
+    "instrument",
 )
 MODELS = ("sinusoidal", "triangular", "stepped", "pulsed")
 
@@ -491,7 +504,7 @@ def build(out_dir: Path, params_file: str | None, audit_dir: Path) -> Path:
     r["claims"] = _claims()
     r["best_hypothesis"] = hypothesis_scores(r)
     r["figures"] = {f: {"png": f"figures/{f}.png", "svg": f"figures/{f}.svg"} for f in FIGURES}
-    r["instrument"] = instrument_section(read_json(out_dir / "data" / "instrument.json"))
+    r["instrument"] = instrument_section(r["instrument"])
     s = Settings()
     r["meta"] = {
         "params_file": params_file or "sim/data/table1.toml (Table 1)",
