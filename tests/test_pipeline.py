@@ -13,20 +13,9 @@ from pathlib import Path
 
 import pytest
 
+from elevib.reports.results import FIGURES  # every figure the report shows
+
 ROOT = Path(__file__).resolve().parents[1]
-FIGURES = (
-    "fig6",
-    "fig8",
-    "fig9",
-    "fig10",
-    "fig11",
-    "fig12",
-    "fig13",
-    "fig14",
-    "modes",
-    "frf",
-    "fig10_instrument",
-)
 
 
 def make_report(out: Path, params: Path | None = None, jobs: int = 2) -> None:

@@ -17,6 +17,7 @@ from pathlib import Path
 import pytest
 
 from elevib.reports import render as rd
+from elevib.reports.results import FIGURES  # every figure the report shows
 
 ROOT = Path(__file__).resolve().parent.parent
 MATHML_NS = "http://www.w3.org/1998/Math/MathML"
@@ -32,19 +33,6 @@ SECTIONS = [
     "8. Why we disagree",
     "9. Discussion and how to reproduce",
 ]
-FIGURES = (
-    "fig6",
-    "fig8",
-    "fig9",
-    "fig10",
-    "fig11",
-    "fig12",
-    "fig13",
-    "fig14",
-    "modes",
-    "frf",
-    "fig10_instrument",
-)
 VOID = {
     "area",
     "base",
