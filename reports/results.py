@@ -46,6 +46,7 @@ import numpy as np
 from elevib.derivation import verdicts
 from elevib.reports import vocabulary
 from elevib.reports.headline import headline, summary
+from elevib.reports.instrument_results import section as instrument_section
 from elevib.reports.io import read_json, write_json
 
 FIGURES = vocabulary.FIGURE_NAMES
@@ -276,6 +277,7 @@ def build(out_dir: Path, params_file: str | None, audit_dir: Path) -> Path:
     r["summary"] = summary(r["headline"], r["audit"], r["best_hypothesis"], r["errata"])
     r["vocabulary"] = vocabulary.as_record()
     r["figures"] = {f: {"png": f"figures/{f}.png", "svg": f"figures/{f}.svg"} for f in FIGURES}
+    r["instrument"] = instrument_section(r["instrument"])
     s = Settings()
     r["meta"] = {
         "params_file": params_file or "sim/data/table1.toml (Table 1)",

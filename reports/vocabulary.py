@@ -129,6 +129,15 @@ FIGURES = (
         "centroid.",
         ("table1",),
     ),
+    Figure(
+        "fig10_instrument",
+        None,
+        "Fig. 10 as an instrument reads it",
+        "Wd-weighted ISO 18738-1 maximum peak-to-peak and A95 at the floor in steady running, "
+        "with both GB/T 10058 limits (a); where the paper-literal maximum and minimum occur "
+        "(b).",
+        ("instrument",),
+    ),
 )
 FIGURE_NAMES = tuple(f.name for f in FIGURES)
 FIGURES_BY_NAME = {f.name: f for f in FIGURES}
@@ -150,6 +159,7 @@ DATA_NAMES = (
     "frf",
     "hypotheses",
     "printed",
+    "instrument",
 )
 
 #: The report's sections: (anchor, heading).
