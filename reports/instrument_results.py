@@ -41,7 +41,7 @@ KICK_S = 0.5
 
 
 def _floor_reading(p: Parameters, s: Settings, ex: str) -> dict[str, float]:
-    sh = s.with_(height=-p.l2, initial_state="periodic", duration=s.duration + WARMUP_S)
+    sh = s.replace(height=-p.l2, initial_state="periodic", duration=s.duration + WARMUP_S)
     a = response(p, ex, DISTRIBUTION, H_REF, sh, final_state=False)["a_h"]
     n0 = int(round(WARMUP_S * s.fs))
     w = wt.apply(a, s.fs, wt.WD)[n0:]

@@ -16,7 +16,7 @@ P = load_parameters()
 
 
 def _case(p, excitation, distribution, amp, state, settings=S):
-    s = settings.with_(initial_state=state)
+    s = settings.replace(initial_state=state)
     sys_ = case_system(p, s)
     u, sampled = case_inputs(p, excitation, distribution, amp, s)
     return sys_, sampled, initial_state(sys_, u, p, excitation, s)

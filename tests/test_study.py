@@ -41,7 +41,7 @@ def _rail(joints, steps, kinks, end):
 
 @pytest.mark.parametrize("state", ["rest", "static"])
 def test_each_case_equals_its_rail_simulated_directly(state):
-    s = S.with_(initial_state=state)
+    s = S.replace(initial_state=state)
     study = Study(P.replace(v0=3.3), s, SPEC, cases=5, seed=7, batch=5)
     got = run_batch(study, 0)
     c = random_coefficients(study, 0).reshape(5, 2, -1, 2)
@@ -69,7 +69,7 @@ def test_seeds_batches_and_tolerances():
     assert j[0] == pytest.approx(P.delta_l / 2) and np.allclose(np.diff(j), P.delta_l)
     assert j[-1] < P.v0 * S.duration + P.L <= j[-1] + P.delta_l
     with pytest.raises(ValueError, match="rest"):
-        Study(P, S.with_(initial_state="periodic"), SPEC, 1, 0)
+        Study(P, S.replace(initial_state="periodic"), SPEC, 1, 0)
 
 
 def test_wilson_interval():
