@@ -29,8 +29,9 @@ endif
 DERIVATION := $(wildcard derivation/*.py)
 SIM        := $(wildcard sim/*.py) sim/data/table1.toml
 TEMPLATES  := $(wildcard templates/*.j2)
-DATA_NAMES := table1 contact fig8 fig9 fig10 fig11 fig12 fig13 fig14 modes frf hypotheses printed
-FIG_NAMES  := fig6 fig8 fig9 fig10 fig11 fig12 fig13 fig14 modes frf
+DATA_NAMES := table1 contact fig8 fig9 fig10 fig11 fig12 fig13 fig14 modes frf hypotheses printed \
+              validity nonlinear
+FIG_NAMES  := fig6 fig8 fig9 fig10 fig11 fig12 fig13 fig14 modes frf liftoff
 DATA       := $(DATA_NAMES:%=$(OUT)/data/%.json)
 FIGS       := $(FIG_NAMES:%=$(OUT)/figures/%.png)
 AUDIT      := build/tables/audit_equations.csv build/tables/audit_claims.csv

@@ -20,6 +20,7 @@ from pathlib import Path
 import sympy as sp
 from sympy.printing.pycode import pycode
 
+from elevib.derivation.contact_model import CONTACT_PARAMETERS, contact_signs, contact_state_space
 from elevib.derivation.equations import linear_matrices
 from elevib.derivation.model import INPUT_NAMES, PARAMETERS, h
 from elevib.derivation.state_space import OUTPUT_NAMES, STATE_NAMES, state_space
@@ -77,6 +78,13 @@ def generate() -> str:
             "State space X' = A X + B u, Y = C X + D u + E u', with X = [P, P' - M^-1 Cu u].\n\n"
             "    ``h`` is the height above the centroid of the acceleration output ``a_h``.",
         ),
+        _function_source(
+            "contact_state_space",
+            CONTACT_PARAMETERS,
+            contact_state_space(),
+            "Tyre-free part X' = As X + Bn f + Bp T, X = [P, P'] (derivation/contact_model.py).\n\n"
+            "    ``f``: rail-on-roller forces along +x; ``T``: shoe-spring tensions (the preload).",
+        ),
     ]
     code = "\n\n".join(body)
     digest = hashlib.sha256(code.encode()).hexdigest()[:16]
@@ -93,6 +101,7 @@ COORDINATE_NAMES = ("x", "theta", "x1", "x2", "x3", "x4")
 INPUT_NAMES = {tuple(INPUT_NAMES)!r}
 STATE_NAMES = {tuple(STATE_NAMES)!r}
 OUTPUT_NAMES = {tuple(OUTPUT_NAMES)!r}
+CONTACT_SIGNS = {contact_signs()!r}
 
 '''
     return header + "\n" + code

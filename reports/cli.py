@@ -105,6 +105,12 @@ def _parser() -> argparse.ArgumentParser:
         help="height above the centroid of the acceleration output [m] (default 0)",
     )
     s.add_argument("--initial-state", default="rest", choices=("rest", "static", "periodic"))
+    s.add_argument(
+        "--contact",
+        default="linear",
+        choices=("linear", "hertz"),
+        help="tyre: linear spring k1 (the paper's model, default) or Hertz with lift-off",
+    )
     s.add_argument("--out", type=Path, help="write the time series (CSV) to this file")
     s.add_argument("--json", action="store_true", help="print JSON")
 
@@ -138,7 +144,7 @@ def _parser() -> argparse.ArgumentParser:
 # Subcommands that live in a module of their own.  Each module defines ``register(add)``, which
 # adds its parsers with ``add(name, help, examples)`` (keep that module's imports light: it is
 # imported on every call of ``elevib``), and ``COMMANDS``, ``{name: run(args) -> int}``.
-SUBCOMMAND_MODULES: tuple[str, ...] = ()
+SUBCOMMAND_MODULES: tuple[str, ...] = ("elevib.reports.cmd_validity",)
 
 
 def _subcommand_modules():
@@ -222,15 +228,20 @@ def cmd_simulate(args) -> int:
     if args.out is not None:
         _check_writable(args.out)
     outs = ("a_h", "x", "theta", "F1", "F2", "F3", "F4")
-    r = response(
-        p,
-        args.excitation,
-        args.distribution,
-        args.amplitude_mm * 1e-3,
-        s,
-        outputs=outs,
-        final_state=False,
-    )
+    if args.contact == "hertz":
+        from elevib.sim.hertz import case_response
+
+        r = case_response(p, args.excitation, args.distribution, args.amplitude_mm * 1e-3, s)
+    else:
+        r = response(
+            p,
+            args.excitation,
+            args.distribution,
+            args.amplitude_mm * 1e-3,
+            s,
+            outputs=outs,
+            final_state=False,
+        )
     a = r["a_h"]
     res = {
         "case": {
@@ -253,6 +264,10 @@ def cmd_simulate(args) -> int:
         "exceeds_limit": bool(metric(a, s) > LIMIT),
         "max_contact_force_change_N": float(max(abs(r[f"F{i}"]).max() for i in range(1, 5))),
     }
+    from elevib.sim.hertz import contact_summary
+
+    res["case"]["contact"] = args.contact
+    res.update(contact_summary(p, r))
     if args.out is not None:
         from elevib.reports.io import write_csv
 

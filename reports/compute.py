@@ -503,6 +503,20 @@ def compute_printed(p: Parameters, s: Settings) -> dict:
     return run(p, s)
 
 
+def compute_validity(p: Parameters, s: Settings) -> dict:
+    """Where the linear model loses contact (:func:`reports.compute_contact.compute_validity`)."""
+    from elevib.reports.compute_contact import compute_validity as run
+
+    return run(p, s)
+
+
+def compute_nonlinear(p: Parameters, s: Settings, series: dict) -> dict:
+    """The Hertz model with lift-off (:func:`reports.compute_contact.compute_nonlinear`)."""
+    from elevib.reports.compute_contact import compute_nonlinear as run
+
+    return run(p, s, series)
+
+
 TARGETS: dict[str, Callable] = {
     "table1": compute_table1,
     "contact": compute_contact,
@@ -517,8 +531,10 @@ TARGETS: dict[str, Callable] = {
     "frf": compute_frf,
     "hypotheses": compute_hypotheses,
     "printed": compute_printed,
+    "validity": compute_validity,
+    "nonlinear": compute_nonlinear,
 }
-SERIES_TARGETS = ("fig8", "fig9")
+SERIES_TARGETS = ("fig8", "fig9", "nonlinear")
 
 
 def run_target(name: str, params: Parameters, settings: Settings, out_dir: Path) -> Path:

@@ -320,8 +320,12 @@ def plot_fig9(data_dir: Path) -> Figure:
     models = _models(d["pp"])
     cmap = matplotlib.colormaps["viridis"]
     colors = [cmap(0.9 * i / max(len(amps) - 1, 1)) for i in range(len(amps))]
-    fig = _figure((6.5, 5.6))
-    axes = fig.subplots(2, 2, sharex=True, sharey=True)
+    nl = _contact_data(data_dir)
+    fig = _figure((6.5, 7.6) if nl else (6.5, 5.6))
+    grid = fig.subplots(3 if nl else 2, 2, sharex=True, sharey=True)
+    axes = grid[:2]
+    if nl:
+        _fig9_hertz_row(grid[2], nl, amps, colors)
     for k, (ax, ex) in enumerate(zip(axes.flat, models, strict=False)):
         # Largest amplitude first, so the smaller ones are drawn on top.
         for a, c in reversed(list(zip(amps, colors, strict=True))):
@@ -329,9 +333,11 @@ def plot_fig9(data_dir: Path) -> Figure:
             ax.plot(t, y, color=c, lw=0.6, label=f"{a:.1f}")
         ax.set_title(f"({'abcd'[k]}) {ex} excitation", loc="left", color=MODEL_COLORS[ex])
         ax.set_xlim(s["t"][0], s["t"][-1])
-    for ax in axes[-1]:
+        if nl:
+            _loss_note(ax, nl[0], ex)
+    for ax in grid[-1]:
         ax.set_xlabel("time t [s]")
-    for ax in axes[:, 0]:
+    for ax in grid[:, 0]:
         ax.set_ylabel("acceleration [m/s²]")
     handles, labels = axes.flat[0].get_legend_handles_labels()
     leg = fig.legend(
@@ -392,6 +398,9 @@ def plot_fig10(data_dir: Path) -> Figure:
         ax.plot([0, h[0]], [0, d["per_mm"][ex] * h[0]], color=c, ls=":", lw=1.5)
     _limit_line(ax)
     ymax = max(float(np.max(d["pp"][ex])) for ex in models)
+    nl = _contact_data(data_dir)
+    if nl:
+        ymax = max(ymax, _fig10_hertz(ax, nl, models))
     # Marker on the limit line, drop line to the axis, value at the foot; of two neighbours
     # the left one is labelled on the left of its drop line.
     order = sorted(cross, key=cross.get)
@@ -415,8 +424,124 @@ def plot_fig10(data_dir: Path) -> Figure:
     ax.set_ylim(0, HEADROOM * ymax)
     ax.set_xlabel("excitation amplitude H [mm]")
     ax.set_ylabel(PP_LABEL)
-    ax.set_title(f"Fig. 10: {d['distribution']} rail; ◆ = limit amplitude [mm]")
-    ax.legend(loc="upper left", fontsize=9)
+    ax.set_title(
+        f"Fig. 10: {d['distribution']} rail; ◆ = limit amplitude [mm]"
+        + ("; □ = with Hertz contact" if nl else ""),
+        pad=9 if nl else None,
+    )
+    ax.legend(loc="upper left", fontsize=7.5 if nl else 9)
+    return fig
+
+
+# --- the contact section: Hertz model with lift-off, and where the linear model holds --------
+
+
+def _contact_data(data_dir: Path) -> tuple[dict, dict, dict] | None:
+    """``(validity, nonlinear, nonlinear series)`` when the contact targets were computed."""
+    v, n = data_dir / "validity.json", data_dir / "nonlinear.json"
+    if not (v.exists() and n.exists()):
+        return None
+    return read_json(v), read_json(n), read_csv(data_dir / "nonlinear_series.csv")
+
+
+def _loss_amplitude(validity: dict, ex: str) -> float | None:
+    """Unilateral, from rest: the amplitude [mm] at which the linear model loses contact."""
+    return validity["contact_loss_amplitude_mm"]["rest"][validity["distribution"]][ex]
+
+
+def _loss_note(ax, validity: dict, ex: str) -> None:
+    h = _loss_amplitude(validity, ex)
+    text = "linear: contact kept" if h is None or h > 3.5 else f"linear: contact lost, H ≥ {h:.2f}"
+    _note(ax, text, loc="lower right", fontsize=7.5)
+
+
+def _fig9_hertz_row(axes, nl: tuple, amps: list, colors: list) -> None:
+    """Fig. 9 (e), (f): the stepped and pulsed panels again, with Hertz contact and lift-off."""
+    _v, n, s = nl
+    for k, (ax, ex) in enumerate(zip(axes, ("stepped", "pulsed"), strict=True)):
+        for a, c in reversed(list(zip(amps, colors, strict=True))):
+            key = f"{ex}_H{a:g}"
+            if key in s:
+                t, y = envelope(s["t"], s[key])
+                ax.plot(t, y, color=c, lw=0.6)
+        ax.set_title(
+            f"({'ef'[k]}) {ex}, Hertz contact with lift-off", loc="left", color=MODEL_COLORS[ex]
+        )
+        ax.set_xlim(s["t"][0], s["t"][-1])
+
+
+def _fig10_hertz(ax, nl: tuple, models: list) -> float:
+    """Overlay the Hertz curves and shade where the linear model has lost contact."""
+    v, n, _s = nl
+    h = np.asarray(n["amplitudes_mm"])
+    loss = {ex: _loss_amplitude(v, ex) for ex in models}
+    finite = [x for x in loss.values() if x is not None and x < h[-1]]
+    if finite:
+        ax.axvspan(
+            min(finite),
+            1.02 * h[-1],
+            color="#F3E5E5",
+            zorder=0,
+            lw=0,
+            label="linear model has lost contact (▼: per model, from rest)",
+        )
+    ymax = 0.0
+    for ex in models:
+        c, pp = MODEL_COLORS[ex], np.asarray(n["pp"][ex])
+        lim = n["limit_mm"][ex]
+        label = f"{ex}, Hertz" + (f": limit at {lim:.2f} mm" if lim is not None else "")
+        ax.plot(h, pp, "s--", color=c, ms=3, lw=1.1, mfc="white", label=label)
+        if lim is not None:
+            ax.plot([lim], [LIMIT], "s", color=c, ms=6, mfc="white", mew=1.2, zorder=5)
+        ymax = max(ymax, float(np.max(pp)))
+        if loss[ex] is not None and loss[ex] < h[-1]:
+            ax.plot(
+                [loss[ex]],
+                [1.0],
+                "v",
+                color=c,
+                ms=6,
+                mec="k",
+                mew=0.5,
+                transform=ax.get_xaxis_transform(),
+                clip_on=False,
+                zorder=6,
+            )
+    return ymax
+
+
+@_styled
+def plot_liftoff(data_dir: Path) -> Figure:
+    """One stepped case past lift-off: tyre forces and gaps against time (Hertz and linear).
+
+    Reads ``nonlinear.json``: ``liftoff_case.series`` (``N1..N4``, ``gap1..gap4``,
+    ``N1_linear..``) over the window ``liftoff_case.window_s``.
+    """
+    n = read_json(data_dir / "nonlinear.json")
+    case = n["liftoff_case"]
+    s = {k: np.asarray(v) for k, v in case["series"].items()}
+    t0, t1 = case["window_s"]
+    sel = (s["t"] >= t0) & (s["t"] <= t1)
+    t = s["t"][sel]
+    fig = _figure((6.5, 4.8))
+    ax_n, ax_g = fig.subplots(2, 1, sharex=True, height_ratios=(2, 1))
+    colors = ("#0072B2", "#D55E00", "#009E73", "#CC79A7")
+    for i, c in enumerate(colors, start=1):
+        ax_n.plot(t, s[f"N{i}"][sel], color=c, lw=1.3, label=f"roller {i}, Hertz")
+        ax_n.plot(t, s[f"N{i}_linear"][sel], color=c, lw=0.9, ls="--", label=f"roller {i}, linear")
+        ax_g.plot(t, s[f"gap{i}"][sel], color=c, lw=1.3)
+    ax_n.axhline(0.0, color="k", lw=0.8)
+    ax_n.axhline(n["preload_N"], color="0.5", lw=0.8, ls=":")
+    ax_n.set_ylabel("tyre force N [N]")
+    ax_n.legend(loc="upper right", ncols=2, fontsize=7.5)
+    ax_g.set_ylabel("gap [mm]")
+    ax_g.set_xlabel("time t [s]")
+    ax_g.set_xlim(t0, t1)
+    ax_n.set_title(
+        f"{case['model']} rail, H = {case['H_mm']:g} mm, {n['distribution']}: "
+        f"lift-offs per roller {case['liftoffs']}",
+        loc="left",
+    )
     return fig
 
 
@@ -773,6 +898,7 @@ FIGURES: dict[str, Callable[[Path], Figure]] = {
     "fig14": plot_fig14,
     "modes": plot_modes,
     "frf": plot_frf,
+    "liftoff": plot_liftoff,
 }
 
 

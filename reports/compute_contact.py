@@ -1,0 +1,237 @@
+"""Data of the contact section: where the linear model holds, and the Hertz model past it.
+
+Two targets of :mod:`reports.compute`:
+
+``validity`` (:func:`compute_validity`)
+    The amplitude at which the linear model first unloads a tyre completely
+    (:mod:`sim.validity`), for every rail model and distribution, from rest and steady.
+``nonlinear`` (:func:`compute_nonlinear`)
+    The Hertz model with lift-off (:mod:`sim.hertz`) over the amplitudes of Figs. 9-10, its
+    limit amplitudes, the small-amplitude check against the linear model with the tangent
+    stiffness, the linear limit amplitudes for the three contact stiffnesses, and one stepped
+    case past lift-off (series).
+"""
+
+from __future__ import annotations
+
+import os
+import warnings
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+
+from elevib.sim import _kernels
+from elevib.sim import hertz as hz
+from elevib.sim.params import Parameters
+from elevib.sim.run import EXCITATIONS, LIMIT, ResolutionWarning, Settings, metric
+from elevib.sim.run import response as _response
+from elevib.sim.solver import time_grid
+from elevib.sim.validity import STATES, contact_loss
+
+DISTRIBUTIONS = ("unilateral", "parallel", "symmetrical")
+DISTRIBUTION = "unilateral"
+#: Amplitudes of the nonlinear curves [mm] (Fig. 10's range, and Fig. 9's six amplitudes).
+NL_AMPLITUDES_MM = (0.25, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5)
+FIG9_AMPLITUDES_MM = (1.0, 1.5, 2.0, 2.5, 3.0, 3.5)
+FIG9_MODELS = ("stepped", "pulsed")
+#: The stepped case drawn past lift-off [mm] and the window drawn around its first lift-off [s].
+LIFTOFF_CASE_MM = 2.0
+LIFTOFF_WINDOW_S = (-0.01, 0.06)
+#: Sampling rate of the drawn window [Hz] (a lift-off lasts a few milliseconds).
+LIFTOFF_FS = 10_000.0
+#: Amplitude of the small-amplitude check [mm].
+SMALL_MM = 0.01
+#: Secant refinements of a nonlinear limit amplitude.
+REFINE = 2
+
+
+def compute_validity(p: Parameters, s: Settings) -> dict:
+    """Keys: ``preload_N``, ``signs`` (s_i of rollers 1-4), ``k1_N_per_mm``,
+    ``contact_loss_amplitude_mm`` {state: {distribution: {model: mm or null}}},
+    ``unloading_N_per_mm``, ``roller``, ``time_s`` (same nesting), ``fig_range_mm`` [1.0, 3.5].
+    """
+    amp: dict = {}
+    per: dict = {}
+    roller: dict = {}
+    when: dict = {}
+    p0 = None
+    for state in STATES:
+        for d in (amp, per, roller, when):
+            d[state] = {}
+        for dist in DISTRIBUTIONS:
+            for d in (amp, per, roller, when):
+                d[state][dist] = {}
+            for ex in EXCITATIONS:
+                c = contact_loss(p, ex, dist, state, s)
+                p0 = c.preload
+                finite = np.isfinite(c.amplitude)
+                amp[state][dist][ex] = c.amplitude * 1e3 if finite else None
+                per[state][dist][ex] = c.per_H * 1e-3
+                roller[state][dist][ex] = c.roller
+                when[state][dist][ex] = c.time
+    return {
+        "preload_N": p0,
+        "signs": list(_kernels.CONTACT_SIGNS),
+        "k1_N_per_mm": p.k1 * 1e-3,
+        "contact_loss_amplitude_mm": amp,
+        "unloading_N_per_mm": per,
+        "roller": roller,
+        "time_s": when,
+        "fig_range_mm": [1.0, 3.5],
+        "distribution": DISTRIBUTION,
+    }
+
+
+def response(*args, **kw):
+    """:func:`sim.run.response` without the resolution warning (the tangent stiffness puts the
+    roller modes at 105 Hz, just above the 100 Hz that 10 samples per period at 1 kHz resolve;
+    the metric is taken on the cabin, where they hardly show)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ResolutionWarning)
+        return _response(*args, **kw)
+
+
+def _run(args) -> dict:
+    """One nonlinear case (a process-pool task): metric, contact summary, optional series."""
+    p, s, ex, h_mm, keep = args
+    sysm = hz.HertzSystem.from_parameters(p, height=s.height)
+    rail = hz.Rail.build(p, ex, DISTRIBUTION, h_mm * 1e-3, s.duration)
+    r = hz.simulate(sysm, rail, time_grid(s.duration, s.fs))
+    out = {
+        "pp": metric(r.a_h, s),
+        "min_N": float(r.N.min()),
+        "liftoffs": r.liftoff_count(),
+        "off_time_s": [float(sum(b - a for a, b in iv)) for iv in r.liftoff],
+    }
+    if keep:
+        out["first_liftoff_s"] = next((e[0] for e in r.events if e[2] == "lift-off"), None)
+        out["a_h"] = r.a_h
+        out["N"] = r.N
+        out["delta"] = r.delta
+    return out
+
+
+def _window(t1: float | None, duration: float) -> list[float]:
+    """The time window drawn around the first lift-off (the whole record if there is none)."""
+    if t1 is None:
+        return [0.0, duration]
+    return [max(0.0, t1 + LIFTOFF_WINDOW_S[0]), min(duration, t1 + LIFTOFF_WINDOW_S[1])]
+
+
+def _liftoff_series(
+    p: Parameters, s: Settings, sysm: hz.HertzSystem, ex: str, h_mm: float, window: list[float]
+) -> dict:
+    """Tyre forces (Hertz and linear, ``P0 + s_i F_i``) and gaps [mm] in ``window``, at
+    :data:`LIFTOFF_FS`."""
+    sw = s.with_(fs=LIFTOFF_FS, duration=window[1])
+    r = hz.case_response(p, ex, DISTRIBUTION, h_mm * 1e-3, sw)
+    lin = response(p, ex, DISTRIBUTION, h_mm * 1e-3, sw, outputs=("F1", "F2", "F3", "F4"))
+    sel = r.t >= window[0] - 1e-12
+    out = {"t": r.t[sel]}
+    for i in range(4):
+        out[f"N{i + 1}"] = r.N[i][sel]
+        out[f"gap{i + 1}"] = np.maximum(-r.delta[i][sel], 0.0) * 1e3
+        out[f"N{i + 1}_linear"] = sysm.P0 + _kernels.CONTACT_SIGNS[i] * lin[f"F{i + 1}"][sel]
+    return out
+
+
+def _map(tasks: list) -> list:
+    workers = min(2, os.cpu_count() or 1, len(tasks))
+    if workers <= 1:
+        return [_run(t) for t in tasks]
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        return list(pool.map(_run, tasks))
+
+
+def _limit(p: Parameters, s: Settings, ex: str, amps: np.ndarray, pp: np.ndarray) -> float:
+    """Nonlinear amplitude at the limit: interpolated on the curve, then secant-refined."""
+    above = np.flatnonzero(pp >= LIMIT)
+    if above.size == 0 or above[0] == 0:
+        return float("nan")
+    k = int(above[0])
+    a0, a1, f0, f1 = amps[k - 1], amps[k], pp[k - 1] - LIMIT, pp[k] - LIMIT
+    for _ in range(REFINE):
+        am = a0 - f0 * (a1 - a0) / (f1 - f0)
+        fm = _run((p, s, ex, float(am), False))["pp"] - LIMIT
+        if abs(fm) < 1e-9:
+            return float(am)
+        if fm > 0:
+            a1, f1 = am, fm
+        else:
+            a0, f0 = am, fm
+    return float(a0 - f0 * (a1 - a0) / (f1 - f0))
+
+
+def linear_limits(p: Parameters, s: Settings, k1: float) -> dict[str, float]:
+    """Linear limit amplitudes [mm] (LIMIT over the metric per mm) with tyre stiffness ``k1``."""
+    q = p.replace(k1=k1)
+    return {
+        ex: LIMIT / metric(response(q, ex, DISTRIBUTION, 1e-3, s)["a_h"], s) for ex in EXCITATIONS
+    }
+
+
+def compute_nonlinear(p: Parameters, s: Settings, series: dict) -> dict:
+    """Keys: ``amplitudes_mm``, ``pp`` {model: [...]}, ``min_contact_N``, ``liftoffs`` (total
+    over the rollers), ``off_time_s`` {model: [...]}, ``limit_mm`` {model} (nonlinear),
+    ``linear_limit_mm`` {"table1", "secant", "tangent": {model}}, ``stiffness_N_per_mm``
+    {same keys}, ``small`` {H_mm, pp_rel_diff {model}} (Hertz against the linear model with the
+    tangent stiffness), ``preload_N``, ``delta0_mm``, ``liftoff_case`` {model, H_mm, window_s,
+    liftoffs, min_N}.  Series: ``t``, ``<model>_H<h>`` (Fig. 9's stepped and pulsed panels,
+    Hertz).  ``liftoff_case.series`` {t, N1..N4, gap1..gap4 [mm], N1_linear..N4_linear} is the
+    window drawn.
+    """
+    sysm = hz.HertzSystem.from_parameters(p, height=s.height)
+    amps = np.asarray(NL_AMPLITUDES_MM)
+    liftoff_case = ("stepped", LIFTOFF_CASE_MM)
+    tasks = []
+    for ex in EXCITATIONS:
+        for a in amps:
+            keep = (ex in FIG9_MODELS and a in FIG9_AMPLITUDES_MM) or (ex, a) == liftoff_case
+            tasks.append((p, s, ex, float(a), keep))
+    tasks += [(p, s, ex, SMALL_MM, False) for ex in EXCITATIONS]
+    results = _map(tasks)
+    by = {(t[2], t[3]): r for t, r in zip(tasks, results, strict=True)}
+    pp = {ex: [by[(ex, float(a))]["pp"] for a in amps] for ex in EXCITATIONS}
+    t = time_grid(s.duration, s.fs)
+    series["t"] = t
+    for ex in FIG9_MODELS:
+        for a in FIG9_AMPLITUDES_MM:
+            series[f"{ex}_H{a:g}"] = by[(ex, float(a))]["a_h"]
+    case = by[(liftoff_case[0], float(liftoff_case[1]))]
+    window = _window(case["first_liftoff_s"], s.duration)
+    lift_series = _liftoff_series(p, s, sysm, *liftoff_case, window)
+    kt = sysm.tangent_stiffness
+    lin_t = p.replace(k1=kt)
+    small = {}
+    for ex in EXCITATIONS:
+        ref = metric(response(lin_t, ex, DISTRIBUTION, SMALL_MM * 1e-3, s)["a_h"], s)
+        small[ex] = by[(ex, SMALL_MM)]["pp"] / ref - 1.0
+    stiff = {"table1": p.k1, "secant": sysm.P0 / sysm.delta0, "tangent": kt}
+    return {
+        "amplitudes_mm": amps,
+        "pp": pp,
+        "min_contact_N": {ex: [by[(ex, float(a))]["min_N"] for a in amps] for ex in EXCITATIONS},
+        "liftoffs": {ex: [sum(by[(ex, float(a))]["liftoffs"]) for a in amps] for ex in EXCITATIONS},
+        "off_time_s": {
+            ex: [max(by[(ex, float(a))]["off_time_s"]) for a in amps] for ex in EXCITATIONS
+        },
+        "limit_mm": {ex: _limit(p, s, ex, amps, np.asarray(pp[ex])) for ex in EXCITATIONS},
+        "linear_limit_mm": {k: linear_limits(p, s, v) for k, v in stiff.items()},
+        "stiffness_N_per_mm": {k: v * 1e-3 for k, v in stiff.items()},
+        "small": {"H_mm": SMALL_MM, "pp_rel_diff": small},
+        "preload_N": sysm.P0,
+        "delta0_mm": sysm.delta0 * 1e3,
+        "distribution": DISTRIBUTION,
+        "liftoff_case": {
+            "model": liftoff_case[0],
+            "H_mm": liftoff_case[1],
+            "window_s": window,
+            "fs_Hz": LIFTOFF_FS,
+            "liftoffs": case["liftoffs"],
+            "off_time_s": case["off_time_s"],
+            "min_N": case["min_N"],
+            "first_liftoff_s": case["first_liftoff_s"],
+            "min_linear_N": float(min(np.min(lift_series[f"N{i + 1}_linear"]) for i in range(4))),
+            "series": lift_series,
+        },
+    }

@@ -1,0 +1,625 @@
+"""Nonlinear response: Hertz tyre contact with lift-off (Sec. 2.4, Eqs. (12)-(14)).
+
+The model
+---------
+The tyre is taken out of the linear equations (:mod:`derivation.contact_model`, generated into
+:func:`sim._kernels.contact_state_space`) and put back as a one-sided force.  With the state
+``X = [P, P']``::
+
+    X' = As X + Bn (s * N) + Bp (s * P0)
+    delta_i = delta0 + s_i (u_i - x_i)                     tyre compression of roller i
+    N_i     = max(0, c delta_i^2 + c1 delta_i')   if delta_i > 0   (Eqs. (12)-(14))
+    N_i     = 0                                   if delta_i <= 0  (lift-off)
+
+``c delta^2`` is :func:`sim.contact.contact_force` (``c``: :func:`sim.contact.contact_coefficient`),
+``delta0`` the deformation at the strain limit (:func:`sim.contact.deformation_at_strain`) and
+``P0 = c delta0^2`` the preload, carried by the shoe spring (the tension ``s_i P0`` of shoe spring
+``i``).  ``s_i = +1`` for the left-rail rollers 1, 2 and ``-1`` for the right-rail rollers 3, 4
+(:data:`sim._kernels.CONTACT_SIGNS`); the rail displacement is positive along ``+x`` on both rails.
+At rest with straight rails every ``N_i = P0`` and ``X = 0`` is the equilibrium.  Linearized
+about it (``N_i = P0 + k_t (delta_i - delta0)``, ``k_t = 2 P0 / delta0``) the model is the linear
+one with ``k1 = k_t``.
+
+Integration
+-----------
+The right-hand side is smooth between three kinds of instants: the knots of the rail input
+(kinks and jumps of the triangular, stepped and pulsed rails), lift-off (``delta_i`` falls through
+0) and touch-down (``delta_i`` rises through 0).  :func:`simulate` integrates every smooth piece
+with ``scipy.integrate.solve_ivp`` (DOP853, 8th order, dense output) with the contact set held
+fixed: the knots are the ends of the pieces, and one terminal event
+``g = min_i(sigma_i delta_i)`` (``sigma_i = +1`` in contact, ``-1`` off) locates the next
+lift-off or touch-down to rounding, where the contact set is switched and the integration
+restarted.  A jump of the rail at a knot changes ``delta_i`` at once; the contact set is then set
+from the compressions just after the jump.  (With ``c1 > 0`` the jump also gives a roller in
+contact the velocity impulse ``c1 s_i jump(delta_i) / m1``.)  So no switching instant is stepped
+over, and the integrator's error control only ever sees a smooth right-hand side.  The rollers are
+well damped (``zeta ~ 0.5``) and the cabin modes slow, so the 8th-order explicit method takes steps
+of a few milliseconds; the sinusoidal rail is used in its exact form (no interpolation knots).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from elevib.sim import _kernels
+from elevib.sim import contact as ct
+from elevib.sim.excitation import (
+    PiecewiseLinear,
+    SinusoidalProfile,
+    channel_offsets,
+    distribution_signs,
+    make_profile,
+    rail_inputs,
+)
+from elevib.sim.params import Parameters
+
+#: Default tolerances of the integration (relative; absolute on displacements [m] and rates).
+RTOL = 1e-8
+ATOL = 1e-12
+
+
+def roller_rail(p: Parameters) -> ct.RollerRail:
+    """The roller/rail contact data of ``p`` for :mod:`sim.contact`."""
+    return ct.RollerRail(
+        r0=p.r0, r1=p.r1, thickness=p.delta_r, E1=p.E1, nu1=p.nu1, E2=p.E2, nu2=p.nu2
+    )
+
+
+@dataclass(frozen=True)
+class HertzSystem:
+    """The tyre-free linear part and the Hertz law of one elevator.
+
+    Attributes
+    ----------
+    As, Bn, Bp : ndarray
+        ``X' = As X + Bn f + Bp T`` (:func:`sim._kernels.contact_state_space`).
+    M : ndarray, shape (6,)
+        Diagonal of the mass matrix (for the energy).
+    signs : ndarray, shape (4,)
+        ``s_i``.
+    coeff : float
+        ``c`` of ``F = c delta^2`` [N/m^2].
+    delta0 : float
+        Tyre compression at the preload [m].
+    P0 : float
+        Preload [N].
+    c1 : float
+        Tyre damping [N s/m] (acts only in contact).
+    height : float
+        Height above the centroid [m] of the acceleration output ``a_h``.
+    """
+
+    As: np.ndarray
+    Bn: np.ndarray
+    Bp: np.ndarray
+    M: np.ndarray
+    signs: np.ndarray
+    coeff: float
+    delta0: float
+    P0: float
+    c1: float
+    height: float = 0.0
+    preload_force: np.ndarray = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "preload_force", self.Bp @ (self.signs * self.P0))
+
+    @classmethod
+    def from_parameters(cls, p: Parameters, height: float = 0.0) -> HertzSystem:
+        """Build the system of ``p``: preload at the strain limit (Sec. 2.4)."""
+        args = (p.m0, p.J, p.m1, p.k2, p.c2, p.l1, p.l2)
+        As, Bn, Bp = _kernels.contact_state_space(*args)
+        M = np.diag(_kernels.linear_matrices(p.m0, p.J, p.m1, 0.0, p.k2, 0.0, p.c2, p.l1, p.l2)[0])
+        rr = roller_rail(p)
+        d0 = float(ct.deformation_at_strain(rr, p.strain_limit))
+        return cls(
+            As=As,
+            Bn=Bn,
+            Bp=Bp,
+            M=M,
+            signs=np.asarray(_kernels.CONTACT_SIGNS, dtype=float),
+            coeff=ct.contact_coefficient(rr),
+            delta0=d0,
+            P0=float(ct.contact_force(rr, d0)),
+            c1=p.c1,
+            height=height,
+        )
+
+    @property
+    def tangent_stiffness(self) -> float:
+        """``dF/d delta`` at the preload, ``2 c delta0 = 2 P0 / delta0`` [N/m]."""
+        return 2.0 * self.coeff * self.delta0
+
+    def compression(self, X: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """``delta_i = delta0 + s_i (u_i - x_i)`` for states ``X`` (12, ...) and rails ``u``."""
+        s = self.signs.reshape((4,) + (1,) * (np.ndim(X) - 1))
+        return self.delta0 + s * (u - X[2:6])
+
+    def tyre_potential(self, delta: np.ndarray) -> np.ndarray:
+        """``int_0^delta F = c delta^3 / 3`` for ``delta > 0``, else 0 [J]."""
+        d = np.maximum(delta, 0.0)
+        return self.coeff * d**3 / 3.0
+
+
+@dataclass(frozen=True)
+class Rail:
+    """Rail inputs ``u(t) = a + b (t - t_a) + A sin(w t + phi)`` between knots.
+
+    ``knots`` are only the instants where the input is not smooth (0, the end, and every kink
+    or jump); ``left``/``right`` the one-sided values there; ``amp``, ``w``, ``phase`` the smooth
+    (sinusoidal) part, zero for piecewise-linear rails.
+    """
+
+    knots: np.ndarray
+    left: np.ndarray
+    right: np.ndarray
+    amp: np.ndarray
+    w: float
+    phase: np.ndarray
+
+    def segment(self, j: int) -> tuple[np.ndarray, np.ndarray]:
+        """``(a, b)`` of the linear part on ``[knots[j], knots[j+1]]``."""
+        dt = self.knots[j + 1] - self.knots[j]
+        a = self.right[:, j]
+        return a, (self.left[:, j + 1] - a) / dt
+
+    def value(self, t: np.ndarray) -> np.ndarray:
+        """``u(t)`` (right-continuous), shape (4, N)."""
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        pl = PiecewiseLinear(self.knots, self.left, self.right)(t)
+        return pl + self.amp[:, None] * np.sin(self.w * t[None, :] + self.phase[:, None])
+
+    @classmethod
+    def build(
+        cls,
+        params: Parameters,
+        excitation: str,
+        distribution: str,
+        amplitude: float,
+        t_end: float,
+        period: float | None = None,
+        lead: str = "top",
+    ) -> Rail:
+        """The four rail inputs of a case over ``[0, t_end]`` (Eqs. (5)-(8), (17)-(19))."""
+        prof = make_profile(excitation, amplitude, params.delta_l, period)
+        if isinstance(prof, SinusoidalProfile):
+            k = 2.0 * np.pi / prof.period
+            sg = distribution_signs(distribution)
+            knots = np.array([0.0, t_end])
+            zero = np.zeros((4, 2))
+            return cls(
+                knots,
+                zero,
+                zero.copy(),
+                sg * prof.amplitude,
+                k * params.v0,
+                k * channel_offsets(params, lead),
+            )
+        u = rail_inputs(excitation, distribution, amplitude, params, t_end, 1.0, period, lead)
+        return cls(
+            np.asarray(u.t), np.asarray(u.left), np.asarray(u.right), np.zeros(4), 0.0, np.zeros(4)
+        )
+
+
+@dataclass(frozen=True)
+class HertzResponse:
+    """A nonlinear response sampled on ``t``.
+
+    Attributes
+    ----------
+    t : ndarray, shape (N,)
+    a_h : ndarray, shape (N,)
+        Cabin acceleration at the output height [m/s^2].
+    X : ndarray, shape (12, N)
+        State ``[P, P']``.
+    N : ndarray, shape (4, N)
+        Tyre (contact) forces, >= 0 [N].
+    delta : ndarray, shape (4, N)
+        Tyre compressions [m]; ``-delta`` is the gap while a roller is off its rail.
+    liftoff : tuple of 4 lists of (t_off, t_on)
+        The lift-off intervals of each roller (``t_on`` = end of record if still off).
+    events : list of (time, roller, kind)
+        Every switch, ``kind`` in {"lift-off", "touch-down"}; roller numbers 1..4.
+    n_pieces : int
+        Smooth pieces integrated.
+    energy : dict or None
+        ``E`` (total mechanical energy, (N,)), ``W`` (work of the rails), ``D`` (dissipated), all
+        [J], when asked for: ``E - E[0] = W - D`` up to the integration error.
+    """
+
+    t: np.ndarray
+    a_h: np.ndarray
+    X: np.ndarray
+    N: np.ndarray
+    delta: np.ndarray
+    liftoff: tuple[list[tuple[float, float]], ...]
+    events: list[tuple[float, int, str]]
+    n_pieces: int
+    energy: dict | None = None
+
+    preload: float = 0.0
+    signs: tuple[float, ...] = (1.0, 1.0, -1.0, -1.0)
+
+    def liftoff_count(self) -> list[int]:
+        """Number of lift-offs of each roller."""
+        return [len(iv) for iv in self.liftoff]
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        """Outputs by the linear solver's names: ``a_h``, ``x``, ``theta``, ``F1..F4`` (the
+        rail-on-roller force change along +x, ``s_i (N_i - P0)``), ``N1..N4``, ``gap1..gap4``."""
+        if name == "a_h":
+            return self.a_h
+        if name in ("x", "theta"):
+            return self.X[("x", "theta").index(name)]
+        kind, i = name.rstrip("1234"), name[len(name.rstrip("1234")) :]
+        if kind in ("F", "N", "gap") and i in ("1", "2", "3", "4"):
+            k = int(i) - 1
+            if kind == "N":
+                return self.N[k]
+            if kind == "gap":
+                return np.maximum(-self.delta[k], 0.0)
+            return self.signs[k] * (self.N[k] - self.preload)
+        raise KeyError(f"{name!r} is not an output of the Hertz response")
+
+
+def _forces(sys: HertzSystem, X, u, ud):
+    """Tyre forces and compressions for states ``X`` (12, ...), rails ``u`` and rates ``ud``."""
+    s = sys.signs.reshape((4,) + (1,) * (np.ndim(X) - 1))
+    d = sys.delta0 + s * (u - X[2:6])
+    dp = np.maximum(d, 0.0)
+    n = sys.coeff * dp * dp
+    if sys.c1:
+        n = np.where(d > 0, np.maximum(n + sys.c1 * s * (ud - X[8:12]), 0.0), 0.0)
+    return n, d
+
+
+def _brent(f, a: float, b: float, fa: float, fb: float, xtol: float) -> float:
+    """Root of ``f`` in ``[a, b]`` with ``fa > 0 >= fb`` (``scipy.optimize.brentq``)."""
+    from scipy.optimize import brentq
+
+    return float(brentq(lambda x: fa if x <= a else (fb if x >= b else f(x)), a, b, xtol=xtol))
+
+
+ENGINES = ("odeint", "solve_ivp")
+
+
+def simulate(
+    sys: HertzSystem,
+    rail: Rail,
+    t: np.ndarray,
+    rtol: float = RTOL,
+    atol: float = ATOL,
+    energy: bool = False,
+    engine: str = "odeint",
+    method: str = "DOP853",
+) -> HertzResponse:
+    """Integrate the Hertz model from rest (``P = P' = 0``) and sample it on ``t``.
+
+    Parameters
+    ----------
+    sys : HertzSystem
+    rail : Rail
+        Must cover ``[t[0], t[-1]]``; ``t[0]`` must be its first knot.
+    t : ndarray
+        Increasing sample times.
+    rtol, atol : float
+        Tolerances of the integrator.
+    energy : bool
+        Also integrate the work of the rails and the dissipation (two extra states).
+    engine : {"odeint", "solve_ivp"}
+        ``"odeint"`` (default, fast): LSODA with the analytic Jacobian run in Fortran over each
+        piece, sign changes of the event function looked for at the samples and knots, each
+        located by Brent's method on short re-integrations.  ``"solve_ivp"``: ``solve_ivp``
+        with ``method`` and its own event location at every step (slower; the independent
+        reference of the tests).
+    method : str
+        ``solve_ivp`` method for ``engine="solve_ivp"``.
+
+    Returns
+    -------
+    HertzResponse
+    """
+    if engine not in ENGINES:
+        raise ValueError(f"engine = {engine!r}: must be one of {', '.join(ENGINES)}")
+    t = np.asarray(t, dtype=float)
+    K = rail.knots
+    if abs(t[0] - K[0]) > 1e-12 or t[-1] > K[-1] + 1e-12:
+        raise ValueError("the samples must start at the rail's first knot and end inside it")
+    As, Bn, pre, s = sys.As, sys.Bn, sys.preload_force, sys.signs
+    amp, w, ph = rail.amp, rail.w, rail.phase
+    smooth = bool(np.any(amp))
+    c1 = sys.c1
+    Ms = sys.M
+    cs = sys.coeff * s  # force per delta^2, along +x on the roller, over m1
+    cs_m = cs / Ms[2:6]
+    d0 = sys.delta0
+    n_x = 14 if energy else 12
+    X = np.zeros(n_x)
+    pieces: list[tuple] = []
+    events: list[tuple[float, int, str]] = []
+    off_since: list[float | None] = [None] * 4
+    liftoff: tuple[list[tuple[float, float]], ...] = ([], [], [], [])
+    jumps: list[tuple[float, float]] = []
+
+    def rail_at(tt, a, b, ta):
+        if np.ndim(tt):
+            tt = np.asarray(tt)[None, :]
+            a, b = a[:, None], b[:, None]
+        u = a + b * (tt - ta)
+        ud = b + 0.0 * tt
+        if smooth:
+            A_, P_ = (amp, ph) if np.ndim(tt) == 0 else (amp[:, None], ph[:, None])
+            arg = w * tt + P_
+            u = u + A_ * np.sin(arg)
+            ud = ud + A_ * w * np.cos(arg)
+        return u, ud
+
+    def switch(i: int, tt: float, now_on: bool) -> None:
+        if now_on and off_since[i] is not None:
+            liftoff[i].append((off_since[i], tt))
+            off_since[i] = None
+            events.append((tt, i + 1, "touch-down"))
+        elif not now_on and off_since[i] is None:
+            off_since[i] = tt
+            events.append((tt, i + 1, "lift-off"))
+
+    def make_rhs(a, b, ta):
+        # The fast path (no tyre damping, no energy): delta = e0 + e1 t + s A sin(w t + phi) - s x
+        e0, e1, sa = d0 + s * (a - b * ta), s * b, s * amp
+        pre_r = pre[8:12]
+
+        def fast_rhs(tt, x):
+            d = e0 + e1 * tt - s * x[2:6]
+            if smooth:
+                d += sa * np.sin(w * tt + ph)
+            np.maximum(d, 0.0, out=d)
+            xd = As @ x
+            xd[8:12] += pre_r + cs_m * d * d
+            return xd
+
+        def rhs(tt, x):
+            u, ud = rail_at(tt, a, b, ta)
+            d = d0 + s * (u - x[2:6])
+            dp = np.maximum(d, 0.0)
+            xd = As @ x[:12]
+            xd += pre
+            if c1:
+                n = np.where(d > 0, np.maximum(sys.coeff * dp * dp + c1 * s * (ud - x[8:12]), 0), 0)
+                xd[8:12] += s * n / Ms[2:6]
+            else:
+                xd[8:12] += cs_m * dp * dp
+            if not energy:
+                return xd
+            n = _forces(sys, x, u, ud)[0]
+            v = x[6:12]
+            power_in = float(np.sum(s * n * ud))
+            diss = -float(v @ (Ms * (As[6:, 6:] @ v)))
+            if c1:
+                dd = s * (ud - x[8:12])
+                diss += float(np.sum(np.where(d > 0, c1 * dd * dd, 0.0)))
+            return np.concatenate((xd, [power_in, diss]))
+
+        def jac(tt, x):
+            # d/dx_i of c s_i max(d_i, 0)^2 / m1 with d_i = d0 + s_i (u_i - x_i): -2 c max(d_i, 0)
+            u, _ = rail_at(tt, a, b, ta)
+            dp = np.maximum(d0 + s * (u - x[2:6]), 0.0)
+            J = np.zeros((n_x, n_x))
+            J[:12, :12] = As
+            J[8:12, 2:6] -= np.diag(2.0 * sys.coeff * dp / Ms[2:6])
+            return J
+
+        def gap(tt, x, sigma):
+            u, _ = rail_at(tt, a, b, ta)
+            d = d0 + s.reshape((4,) + (1,) * (np.ndim(x) - 1)) * (u - x[2:6])
+            sg = sigma.reshape((4,) + (1,) * (np.ndim(x) - 1))
+            return np.min(sg * d, axis=0)
+
+        if c1 or energy:
+            return rhs, None, gap
+        return fast_rhs, jac, gap
+
+    on = np.ones(4, dtype=bool)
+    n_pieces = 0
+    for j in range(K.size - 1):
+        ta, tb = float(K[j]), float(min(K[j + 1], t[-1]))
+        if ta >= t[-1]:
+            break
+        a, b = rail.segment(j)
+        u_plus, _ = rail_at(ta, a, b, ta)
+        d_plus = d0 + s * (u_plus - X[2:6])
+        if j > 0:
+            u_minus = rail.left[:, j] + (amp * np.sin(w * ta + ph) if smooth else 0.0)
+            d_minus = d0 + s * (u_minus - X[2:6])
+            if energy:
+                dw = float(np.sum(sys.tyre_potential(d_plus) - sys.tyre_potential(d_minus)))
+                if dw:
+                    jumps.append((ta, dw))
+            if c1:
+                imp = on & (d_plus > 0)
+                X[8:12] += np.where(imp, c1 * s * (d_plus - d_minus) / Ms[2:6], 0.0)
+        new_on = d_plus > 0
+        for i in np.flatnonzero(new_on != on):
+            switch(int(i), ta, bool(new_on[i]))
+        on = new_on
+        rhs, jac, gap = make_rhs(a, b, ta)
+        tc = ta
+        fresh = -1  # roller switched at tc (its event function starts at 0)
+        while tc < tb:
+            sigma = np.where(on, 1.0, -1.0)
+            if engine == "solve_ivp":
+                tt, Y, t_end, X_end, hit = _piece_solve_ivp(
+                    rhs, jac, gap, sigma, X, tc, tb, t, method, rtol, atol
+                )
+            else:
+                tt, Y, t_end, X_end, hit = _piece_odeint(
+                    rhs, jac, gap, sigma, fresh, X, tc, tb, t, rtol, atol
+                )
+            n_pieces += 1
+            pieces.append((tt, Y, a, b, ta))
+            X = X_end.copy()
+            fresh = -1
+            if hit:
+                u, _ = rail_at(t_end, a, b, ta)
+                d = d0 + s * (u - X[2:6])
+                i = int(np.argmin(np.abs(d)))
+                on = on.copy()
+                on[i] = not on[i]
+                fresh = i
+                switch(i, t_end, bool(on[i]))
+            tc = t_end
+    for i in range(4):
+        if off_since[i] is not None:
+            liftoff[i].append((off_since[i], float(t[-1])))
+
+    # -- the samples -----------------------------------------------------------------------------
+    Xs = np.zeros((n_x, t.size))
+    for tt, Y, *_ in pieces:
+        idx = np.searchsorted(t, tt)
+        ok = (idx < t.size) & (np.abs(t[np.minimum(idx, t.size - 1)] - tt) <= 1e-12)
+        Xs[:, idx[ok]] = Y[:, ok]
+    u = rail.value(t)
+    ud = np.zeros_like(u)
+    if c1 or energy:
+        for tt, _y, a, b, ta in pieces:
+            sel = (t >= tt[0]) & (t <= tt[-1])
+            ud[:, sel] = rail_at(t[sel], a, b, ta)[1]
+    Ns, ds = _forces(sys, Xs, u, ud)
+    acc = As @ Xs[:12] + Bn @ (s[:, None] * Ns) + pre[:, None]
+    a_h = acc[6] - sys.height * acc[7]
+    en = None
+    if energy:
+        jump_work = np.zeros(t.size)
+        for tj, dw in jumps:
+            jump_work[t >= tj] += dw
+        q, v = Xs[:6], Xs[6:12]
+        Ks = -(sys.M[:, None] * As[6:, :6])
+        Bs = sys.M[:, None] * sys.Bp[6:]
+        E = (
+            0.5 * np.sum(sys.M[:, None] * v * v, axis=0)
+            + 0.5 * np.einsum("in,ij,jn->n", q, Ks, q)
+            - (Bs @ (s * sys.P0)) @ q
+            + np.sum(sys.tyre_potential(ds), axis=0)
+        )
+        en = {"E": E, "W": Xs[12] + jump_work, "D": Xs[13]}
+    return HertzResponse(
+        t=t,
+        a_h=a_h,
+        X=Xs[:12],
+        N=Ns,
+        delta=ds,
+        liftoff=liftoff,
+        events=events,
+        n_pieces=n_pieces,
+        energy=en,
+        preload=sys.P0,
+        signs=tuple(float(x) for x in s),
+    )
+
+
+def _piece_odeint(rhs, jac, gap, sigma, fresh, x0, tc, tb, t, rtol, atol):
+    """Integrate ``[tc, tb]`` by LSODA; stop at the first sign change of ``gap`` (located)."""
+    from scipy.integrate import odeint
+
+    inner = t[(t > tc + 1e-12) & (t < tb - 1e-12)]
+    tt = np.concatenate(([tc], inner, [tb]))
+
+    def run(x, times):
+        return odeint(rhs, x, times, Dfun=jac, rtol=rtol, atol=atol, tfirst=True, mxstep=50000)
+
+    Y = run(x0, tt).T
+    g = gap(tt, Y, sigma)
+    if fresh >= 0:  # the roller switched at tc starts at g = 0 and moves away from it
+        sg = np.where(np.arange(4) != fresh, sigma, np.inf)
+        g0 = gap(tt[:1], Y[:, :1], sg)[0]
+    else:
+        g0 = g[0]
+    below = np.flatnonzero(g[1:] < 0.0)
+    if below.size == 0:
+        return tt, Y, tb, Y[:, -1], False
+    k = int(below[0]) + 1
+    ga = g0 if k == 1 else g[k - 1]
+    xa, ta_ = Y[:, k - 1], tt[k - 1]
+
+    def phi(tau):
+        x = run(xa, np.array([ta_, tau]))[-1]
+        return float(gap(tau, x, sigma))
+
+    te = _brent(phi, ta_, tt[k], max(ga, 1e-300), g[k], xtol=1e-12)
+    xe = run(xa, np.array([ta_, te]))[-1]
+    return tt[:k], Y[:, :k], te, xe, True
+
+
+def _piece_solve_ivp(rhs, jac, gap, sigma, x0, tc, tb, t, method, rtol, atol):
+    """Integrate ``[tc, tb]`` by ``solve_ivp`` with its terminal event (located at each step)."""
+
+    def event(tt, x):
+        return float(gap(tt, x, sigma))
+
+    event.terminal = True
+    event.direction = -1
+    kw = {"jac": jac} if (jac is not None and method in ("Radau", "BDF", "LSODA")) else {}
+    sol = solve_ivp(
+        rhs,
+        (tc, tb),
+        x0,
+        method=method,
+        rtol=rtol,
+        atol=atol,
+        events=event,
+        dense_output=True,
+        **kw,
+    )
+    if sol.status < 0:  # pragma: no cover - integrator failure
+        raise RuntimeError(f"solve_ivp failed at t = {sol.t[-1]}: {sol.message}")
+    t_end = float(sol.t[-1])
+    inner = t[(t > tc + 1e-12) & (t < t_end - 1e-12)]
+    tt = np.concatenate(([tc], inner, [t_end]))
+    return tt, sol.sol(tt), t_end, sol.y[:, -1], sol.status == 1
+
+
+def case_response(
+    params: Parameters, excitation: str, distribution: str, amplitude: float, settings
+) -> HertzResponse:
+    """One case of :mod:`sim.run` (rail model, distribution, ``H`` [m], ``Settings``) with Hertz
+    contact, from rest; ``settings.initial_state`` must be ``"rest"``."""
+    from elevib.sim.run import check_case
+    from elevib.sim.solver import time_grid
+
+    check_case(excitation, distribution, amplitude)
+    if settings.initial_state != "rest":
+        raise ValueError(
+            f"initial_state = {settings.initial_state!r}: the Hertz model starts from rest only"
+        )
+    system = HertzSystem.from_parameters(params, height=settings.height)
+    rail = Rail.build(
+        params,
+        excitation,
+        distribution,
+        amplitude,
+        settings.duration,
+        period=settings.period,
+        lead=settings.lead,
+    )
+    return simulate(system, rail, time_grid(settings.duration, settings.fs))
+
+
+def contact_summary(params: Parameters, r) -> dict:
+    """``min_contact_force_N`` and ``liftoff_count`` (per roller) of a response.
+
+    For a :class:`HertzResponse` the lift-offs are its located events; for a linear response
+    (outputs ``F1..F4``) the tyre force is ``N_i = P0 + s_i F_i`` and a "lift-off" is an interval
+    of samples where that force is negative, i.e. where the linear model pulls on the rail.
+    """
+    if isinstance(r, HertzResponse):
+        return {"min_contact_force_N": float(r.N.min()), "liftoff_count": r.liftoff_count()}
+    p0 = float(ct.preload_at_strain(roller_rail(params), params.strain_limit))
+    n = np.array([p0 + sg * r[f"F{i + 1}"] for i, sg in enumerate(_kernels.CONTACT_SIGNS)])
+    neg = n < 0.0
+    starts = neg & ~np.concatenate((np.zeros((4, 1), bool), neg[:, :-1]), axis=1)
+    return {
+        "min_contact_force_N": float(n.min()),
+        "liftoff_count": [int(k) for k in starts.sum(axis=1)],
+    }
