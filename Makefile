@@ -102,6 +102,7 @@ $(OUT)/data/derivation.json: $(DERIVATION) reports/derivation_doc.py reports/io.
 	$(PY) -m elevib.reports.derivation_doc --out $(OUT)
 
 $(OUT)/results.json: $(DATA) $(OUT)/data/derivation.json $(AUDIT) reports/results.py \
+                     reports/contact_results.py \
                      $(PARAMS_DEP) | $(STAMP)
 	$(PY) -m elevib.reports.results --out $(OUT) $(PARAMS_ARG) --audit build/tables
 

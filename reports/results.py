@@ -48,7 +48,19 @@ from elevib.reports.io import read_json, write_json
 VERDICTS = ("agrees", "close", "differs", "not reproducible", "input", "not a number")
 #: Relative tolerance for "agrees", and for "close".
 AGREE, CLOSE = 0.05, 0.15
-FIGURES = ("fig6", "fig8", "fig9", "fig10", "fig11", "fig12", "fig13", "fig14", "modes", "frf")
+FIGURES = (
+    "fig6",
+    "fig8",
+    "fig9",
+    "fig10",
+    "fig11",
+    "fig12",
+    "fig13",
+    "fig14",
+    "modes",
+    "frf",
+    "liftoff",
+)
 DATA = (
     "table1",
     "contact",
@@ -489,6 +501,9 @@ def build(out_dir: Path, params_file: str | None, audit_dir: Path) -> Path:
     r["headline"] = headline(r, params)
     r["claims"] = _claims()
     r["best_hypothesis"] = hypothesis_scores(r)
+    from elevib.reports import contact_results
+
+    r["tyre_contact"] = contact_results.section(contact_results.load(out_dir / "data"))
     r["figures"] = {f: {"png": f"figures/{f}.png", "svg": f"figures/{f}.svg"} for f in FIGURES}
     s = Settings()
     r["meta"] = {

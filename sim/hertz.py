@@ -411,10 +411,13 @@ def simulate(
             J[8:12, 2:6] -= np.diag(2.0 * sys.coeff * dp / Ms[2:6])
             return J
 
-        def gap(tt, x, sigma):
-            u, _ = rail_at(tt, a, b, ta)
-            d = d0 + s.reshape((4,) + (1,) * (np.ndim(x) - 1)) * (u - x[2:6])
-            sg = sigma.reshape((4,) + (1,) * (np.ndim(x) - 1))
+        def gap(tt, x, sigma, rates=False):
+            u, ud = rail_at(tt, a, b, ta)
+            shape = (4,) + (1,) * (np.ndim(x) - 1)
+            d = d0 + s.reshape(shape) * (u - x[2:6])
+            sg = sigma.reshape(shape)
+            if rates:  # per roller: sigma delta and its rate
+                return sg * d, sg * s.reshape(shape) * (ud - x[8:12])
             return np.min(sg * d, axis=0)
 
         if c1 or energy:
@@ -537,9 +540,24 @@ def _piece_odeint(rhs, jac, gap, sigma, fresh, x0, tc, tb, t, rtol, atol):
     else:
         g0 = g[0]
     below = np.flatnonzero(g[1:] < 0.0)
-    if below.size == 0:
-        return tt, Y, tb, Y[:, -1], False
-    k = int(below[0]) + 1
+    k = int(below[0]) + 1 if below.size else tt.size
+    dip = _hermite_dip(tt[:k], *gap(tt[:k], Y[:, :k], sigma, rates=True))
+    if dip is not None:
+        j, tau = dip
+        xa = Y[:, j]
+
+        def phi_j(x_tau, tau=tau):
+            return float(gap(tau, x_tau, sigma))
+
+        g_tau = phi_j(run(xa, np.array([tt[j], tau]))[-1])
+        if g_tau < 0.0:  # a lift-off (or touch-down) shorter than a sample interval
+            k, tt_k, g_k = j + 1, tau, g_tau
+        else:
+            dip = None
+    if dip is None:
+        if k == tt.size:
+            return tt, Y, tb, Y[:, -1], False
+        tt_k, g_k = tt[k], g[k]
     ga = g0 if k == 1 else g[k - 1]
     xa, ta_ = Y[:, k - 1], tt[k - 1]
 
@@ -547,9 +565,41 @@ def _piece_odeint(rhs, jac, gap, sigma, fresh, x0, tc, tb, t, rtol, atol):
         x = run(xa, np.array([ta_, tau]))[-1]
         return float(gap(tau, x, sigma))
 
-    te = _brent(phi, ta_, tt[k], max(ga, 1e-300), g[k], xtol=1e-12)
+    te = _brent(phi, ta_, tt_k, max(ga, 1e-300), g_k, xtol=1e-12)
     xe = run(xa, np.array([ta_, te]))[-1]
     return tt[:k], Y[:, :k], te, xe, True
+
+
+def _hermite_dip(tt: np.ndarray, g: np.ndarray, dg: np.ndarray) -> tuple[int, float] | None:
+    """First interval where the cubic Hermite interpolant of a positive ``g`` (per roller, with
+    its exact end rates ``dg``) dips below zero: ``(interval index, time of its minimum)``.
+
+    Catches excursions through zero that start and end between two samples (e.g. a lift-off of
+    a fraction of a millisecond), which a sign test at the samples cannot see.
+    """
+    if tt.size < 2:
+        return None
+    h = np.diff(tt)
+    g0, g1, m0, m1 = g[:, :-1], g[:, 1:], dg[:, :-1] * h, dg[:, 1:] * h
+    cand = (g0 > 0) & (g1 > 0) & (m0 < 0) & (m1 > 0)
+    if not np.any(cand):
+        return None
+    # p(x) = a x^3 + b x^2 + c x + d on x in [0, 1]; p' = 3a x^2 + 2b x + c.
+    a = 2 * (g0 - g1) + m0 + m1
+    b = 3 * (g1 - g0) - 2 * m0 - m1
+    c = m0
+    disc = np.maximum(b * b - 3 * a * c, 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = np.where(np.abs(a) > 1e-300, (-b + np.sqrt(disc)) / (3 * a), -c / (2 * b))
+    x = np.clip(np.nan_to_num(x, nan=0.5), 0.0, 1.0)
+    p = ((a * x + b) * x + c) * x + g0
+    hit = cand & (p < 0)
+    if not np.any(hit):
+        return None
+    cols = np.flatnonzero(np.any(hit, axis=0))
+    j = int(cols[0])
+    i = int(np.flatnonzero(hit[:, j])[0])
+    return j, float(tt[j] + x[i, j] * h[j])
 
 
 def _piece_solve_ivp(rhs, jac, gap, sigma, x0, tc, tb, t, method, rtol, atol):

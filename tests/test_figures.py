@@ -18,7 +18,20 @@ from elevib.sim.params import load_parameters
 from elevib.sim.run import Settings
 
 #: The data targets the figures read.
-TARGETS = ("contact", "fig8", "fig9", "fig10", "fig11", "fig12", "fig13", "fig14", "modes", "frf")
+TARGETS = (
+    "contact",
+    "fig8",
+    "fig9",
+    "fig10",
+    "fig11",
+    "fig12",
+    "fig13",
+    "fig14",
+    "modes",
+    "frf",
+    "validity",
+    "nonlinear",
+)
 #: Short records keep the sweeps quick; the figures only need the files' structure.
 SHORT = Settings(duration=4.0)
 NAMESPACES = {"http://www.w3.org/2000/svg", "http://www.w3.org/1999/xlink"}
@@ -53,6 +66,7 @@ def test_names_match_cli():
         "fig14",
         "modes",
         "frf",
+        "liftoff",
     ]
 
 

@@ -14,7 +14,19 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-FIGURES = ("fig6", "fig8", "fig9", "fig10", "fig11", "fig12", "fig13", "fig14", "modes", "frf")
+FIGURES = (
+    "fig6",
+    "fig8",
+    "fig9",
+    "fig10",
+    "fig11",
+    "fig12",
+    "fig13",
+    "fig14",
+    "modes",
+    "frf",
+    "liftoff",
+)
 
 
 def make_report(out: Path, params: Path | None = None, jobs: int = 2) -> None:

@@ -32,7 +32,19 @@ SECTIONS = [
     "8. Why we disagree",
     "9. Discussion and how to reproduce",
 ]
-FIGURES = ("fig6", "fig8", "fig9", "fig10", "fig11", "fig12", "fig13", "fig14", "modes", "frf")
+FIGURES = (
+    "fig6",
+    "fig8",
+    "fig9",
+    "fig10",
+    "fig11",
+    "fig12",
+    "fig13",
+    "fig14",
+    "modes",
+    "frf",
+    "liftoff",
+)
 VOID = {
     "area",
     "base",
