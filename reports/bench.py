@@ -203,8 +203,40 @@ def bench_report() -> dict:
     }
 
 
+def bench_hertz() -> dict:
+    """The Hertz model with lift-off: one 20 s response at 1 kHz (stepped, H = 2 mm, past
+    lift-off), against a ``solve_ivp`` DOP853 baseline with event location at every step (the
+    same equations, rtol 1e-8); and the nonlinear curves of Fig. 10 (4 rails x the amplitudes
+    drawn) on two processes, as the ``nonlinear`` target runs them."""
+    from elevib.reports.compute_contact import NL_AMPLITUDES_MM, _map
+    from elevib.sim import hertz as hz
+    from elevib.sim.params import load_parameters
+    from elevib.sim.run import EXCITATIONS, Settings
+    from elevib.sim.solver import time_grid
+
+    p = load_parameters(None)
+    sysm = hz.HertzSystem.from_parameters(p)
+    rail = hz.Rail.build(p, "stepped", "unilateral", 2e-3, 20.0)
+    t = time_grid(20.0, 1000.0)
+    fast = _best(lambda: hz.simulate(sysm, rail, t), repeat=3)
+    base = _best(lambda: hz.simulate(sysm, rail, t, engine="solve_ivp", rtol=1e-8), repeat=1)
+    s = Settings()
+    tasks = [(p, s, ex, float(a), False) for ex in EXCITATIONS for a in NL_AMPLITUDES_MM]
+    t0 = time.perf_counter()
+    _map(tasks)
+    curves = time.perf_counter() - t0
+    return {
+        "one_20s_response_s": fast,
+        "solve_ivp_dop853_baseline_s": base,
+        "speedup_vs_solve_ivp": base / fast,
+        "fig10_curves_s": curves,
+        "fig10_responses": len(tasks),
+    }
+
+
 TARGETS = {
     "derivation": (bench_derivation, 2.0),
+    "hertz": (bench_hertz, 0.5),
     "solvers": (bench_solvers, None),
     "sweeps": (bench_sweeps, 2.0),
     "cli": (bench_cli, 0.5),
@@ -254,6 +286,16 @@ def _print_table(r: dict) -> None:
             f"| sweeps of Figs. 10-14 ({w['responses']} responses) | {w['time_s']:.2f} s"
             f" ({w['per_response_ms']:.2f} ms each; {w['time_with_import_s']:.2f} s "
             "with the scipy.signal import) | < 2 s |"
+        )
+    if "hertz" in r:
+        h = r["hertz"]
+        lines.append(
+            f"| Hertz, one 20 s response | {h['one_20s_response_s']:.2f} s "
+            f"({h['speedup_vs_solve_ivp']:.1f}x solve_ivp DOP853) | <= 0.5 s |"
+        )
+        lines.append(
+            f"| Hertz, Fig. 10 curves ({h['fig10_responses']} responses, 2 processes) "
+            f"| {h['fig10_curves_s']:.1f} s | <= 30 s |"
         )
     if "cli" in r:
         c = r["cli"]["elevib_simulate_s"]

@@ -535,8 +535,8 @@ def _piece_odeint(rhs, jac, gap, sigma, fresh, x0, tc, tb, t, rtol, atol):
     Y = run(x0, tt).T
     g = gap(tt, Y, sigma)
     if fresh >= 0:  # the roller switched at tc starts at g = 0 and moves away from it
-        sg = np.where(np.arange(4) != fresh, sigma, np.inf)
-        g0 = gap(tt[:1], Y[:, :1], sg)[0]
+        per_roller = gap(tt[:1], Y[:, :1], sigma, rates=True)[0][:, 0]
+        g0 = float(np.min(np.delete(per_roller, fresh)))
     else:
         g0 = g[0]
     below = np.flatnonzero(g[1:] < 0.0)
