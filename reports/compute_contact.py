@@ -42,7 +42,7 @@ LIFTOFF_FS = 10_000.0
 #: Amplitude of the small-amplitude check [mm].
 SMALL_MM = 0.01
 #: Secant refinements of a nonlinear limit amplitude.
-REFINE = 2
+REFINE = 1
 
 
 def compute_validity(p: Parameters, s: Settings) -> dict:

@@ -77,7 +77,7 @@ def built(tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("report")
     write_tables(out / "tables")
     _run("elevib.reports.derivation_doc", "--out", str(out))
-    _run("elevib.reports.compute", *DATA, "--out", str(out))
+    _run("elevib.reports.compute", *DATA, "validity", "nonlinear", "--out", str(out))
     _run("elevib.reports.results", "--out", str(out), "--audit", str(out / "tables"))
     _run("elevib.reports.render", "--results", str(out / "results.json"), "--out", str(out))
     return out
