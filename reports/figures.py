@@ -533,7 +533,7 @@ def plot_liftoff(data_dir: Path) -> Figure:
     ax_n.axhline(0.0, color="k", lw=0.8)
     ax_n.axhline(n["preload_N"], color="0.5", lw=0.8, ls=":")
     ax_n.set_ylabel("tyre force N [N]")
-    ax_n.legend(loc="upper right", ncols=2, fontsize=7.5)
+    ax_n.legend(loc="lower right", ncols=2, fontsize=7.5)
     ax_g.set_ylabel("gap [mm]")
     ax_g.set_xlabel("time t [s]")
     ax_g.set_xlim(t0, t1)
