@@ -222,10 +222,18 @@ def bench_hertz() -> dict:
     base = _best(lambda: hz.simulate(sysm, rail, t, engine="solve_ivp", rtol=1e-8), repeat=1)
     s = Settings()
     tasks = [(p, s, ex, float(a), False) for ex in EXCITATIONS for a in NL_AMPLITUDES_MM]
-    t0 = time.perf_counter()
+    c0 = time.process_time()
+    hz.simulate(sysm, rail, t)
+    cpu_one = time.process_time() - c0
+    t0, k0 = time.perf_counter(), os.times()
     _map(tasks)
     curves = time.perf_counter() - t0
+    k1 = os.times()
+    cpu = sum(getattr(k1, f) - getattr(k0, f) for f in ("user", "children_user"))
     return {
+        # CPU times as well: on a shared machine the wall clock also counts the others' load.
+        "one_20s_response_cpu_s": cpu_one,
+        "fig10_curves_cpu_s": cpu,
         "one_20s_response_s": fast,
         "solve_ivp_dop853_baseline_s": base,
         "speedup_vs_solve_ivp": base / fast,
@@ -290,11 +298,13 @@ def _print_table(r: dict) -> None:
     if "hertz" in r:
         h = r["hertz"]
         lines.append(
-            f"| Hertz, one 20 s response | {h['one_20s_response_s']:.2f} s "
-            f"({h['speedup_vs_solve_ivp']:.1f}x solve_ivp DOP853) | <= 0.5 s |"
+            f"| Hertz, one 20 s response | {h['one_20s_response_s']:.2f} s (CPU "
+            f"{h['one_20s_response_cpu_s']:.2f} s; {h['speedup_vs_solve_ivp']:.1f}x solve_ivp "
+            "DOP853) | <= 0.5 s |"
         )
         lines.append(
-            f"| Hertz, Fig. 10 curves ({h['fig10_responses']} responses, 2 processes) "
+            f"| Hertz, Fig. 10 curves ({h['fig10_responses']} responses, 2 processes, CPU "
+            f"{h['fig10_curves_cpu_s']:.1f} s) "
             f"| {h['fig10_curves_s']:.1f} s | <= 30 s |"
         )
     if "cli" in r:

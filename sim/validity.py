@@ -38,10 +38,9 @@ STATES = {"rest": "rest", "steady": "periodic"}
 
 def preload(p: Parameters) -> float:
     """``P0``: the contact force at the strain limit (Eqs. (12)-(14)) [N]."""
-    rr = ct.RollerRail(
-        r0=p.r0, r1=p.r1, thickness=p.delta_r, E1=p.E1, nu1=p.nu1, E2=p.E2, nu2=p.nu2
-    )
-    return float(ct.preload_at_strain(rr, p.strain_limit))
+    from elevib.sim.hertz import roller_rail
+
+    return float(ct.preload_at_strain(roller_rail(p), p.strain_limit))
 
 
 @dataclass(frozen=True)
