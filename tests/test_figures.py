@@ -171,8 +171,9 @@ def test_limit_line_where_the_paper_draws_it(data_dir):
 def test_fig9_draws_every_amplitude(data_dir):
     fig = fg.plot_fig9(data_dir)
     panels = [ax for ax in fig.axes if ax.get_lines()]
-    assert len(panels) == 4
+    assert len(panels) == 6  # the four rail models, and stepped and pulsed with Hertz contact
     assert all(len(ax.get_lines()) == 6 for ax in panels)
+    assert [ax.get_title(loc="left")[:3] for ax in panels] == [f"({c})" for c in "abcdef"]
 
 
 def test_envelope_keeps_extremes_and_order():
