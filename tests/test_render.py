@@ -31,6 +31,7 @@ SECTIONS = [
     "7. The headline table",
     "8. Why we disagree",
     "9. Discussion and how to reproduce",
+    "10. Tyre contact: where the linear model holds",
 ]
 FIGURES = (
     "fig6",
