@@ -30,8 +30,9 @@ DERIVATION := $(wildcard derivation/*.py)
 SIM        := $(wildcard sim/*.py) sim/data/table1.toml
 TEMPLATES  := $(wildcard templates/*.j2)
 DATA_NAMES := table1 contact fig8 fig9 fig10 fig11 fig12 fig13 fig14 modes frf hypotheses printed \
-              instrument
-FIG_NAMES  := fig6 fig8 fig9 fig10 fig11 fig12 fig13 fig14 modes frf model_sketch fig10_instrument
+              instrument validity nonlinear
+FIG_NAMES  := fig6 fig8 fig9 fig10 fig11 fig12 fig13 fig14 modes frf model_sketch fig10_instrument \
+              liftoff
 DATA       := $(DATA_NAMES:%=$(OUT)/data/%.json)
 FIGS       := $(FIG_NAMES:%=$(OUT)/figures/%.png)
 AUDIT      := build/tables/audit_equations.csv build/tables/audit_claims.csv
@@ -132,6 +133,7 @@ $(OUT)/data/derivation.json: $(DERIVATION) reports/derivation_doc.py reports/io.
 
 $(OUT)/results.json: $(DATA) $(OUT)/data/derivation.json $(AUDIT) reports/results.py \
                      reports/instrument_results.py \
+                     reports/contact_results.py \
                      $(PARAMS_DEP) | $(STAMP)
 	$(PY) -m elevib.reports.results --out $(OUT) $(PARAMS_ARG) --audit build/tables
 

@@ -278,8 +278,48 @@ def bench_report() -> dict:
     }
 
 
+def bench_hertz() -> dict:
+    """The Hertz model with lift-off: one 20 s response at 1 kHz (stepped, H = 2 mm, past
+    lift-off), against a ``solve_ivp`` DOP853 baseline with event location at every step (the
+    same equations, rtol 1e-8); and the nonlinear curves of Fig. 10 (4 rails x the amplitudes
+    drawn) on two processes, as the ``nonlinear`` target runs them."""
+    from elevib.reports.compute_contact import NL_AMPLITUDES_MM, _map
+    from elevib.sim import hertz as hz
+    from elevib.sim.params import load_parameters
+    from elevib.sim.run import EXCITATIONS, Settings
+    from elevib.sim.solver import time_grid
+
+    p = load_parameters(None)
+    sysm = hz.HertzSystem.from_parameters(p)
+    rail = hz.Rail.build(p, "stepped", "unilateral", 2e-3, 20.0)
+    t = time_grid(20.0, 1000.0)
+    fast = _best(lambda: hz.simulate(sysm, rail, t), repeat=3)
+    base = _best(lambda: hz.simulate(sysm, rail, t, engine="solve_ivp", rtol=1e-8), repeat=1)
+    s = Settings()
+    tasks = [(p, s, ex, float(a), False) for ex in EXCITATIONS for a in NL_AMPLITUDES_MM]
+    c0 = time.process_time()
+    hz.simulate(sysm, rail, t)
+    cpu_one = time.process_time() - c0
+    t0, k0 = time.perf_counter(), os.times()
+    _map(tasks)
+    curves = time.perf_counter() - t0
+    k1 = os.times()
+    cpu = sum(getattr(k1, f) - getattr(k0, f) for f in ("user", "children_user"))
+    return {
+        # CPU times as well: on a shared machine the wall clock also counts the others' load.
+        "one_20s_response_cpu_s": cpu_one,
+        "fig10_curves_cpu_s": cpu,
+        "one_20s_response_s": fast,
+        "solve_ivp_dop853_baseline_s": base,
+        "speedup_vs_solve_ivp": base / fast,
+        "fig10_curves_s": curves,
+        "fig10_responses": len(tasks),
+    }
+
+
 TARGETS = {
     "derivation": (bench_derivation, 2.0),
+    "hertz": (bench_hertz, 0.5),
     "solvers": (bench_solvers, None),
     "sweeps": (bench_sweeps, 2.0),
     "batch": (bench_batch, None),
@@ -347,6 +387,17 @@ def _print_table(r: dict) -> None:
             f"{b['recurrence_cases_per_s']:.0f} cases/s "
             f"({b['recurrence_flops_per_case'] / 1e6:.2f} Mflop a case); single-case solver "
             f"{b['single_case_solver_cases_per_s']:.0f} cases/s | |"
+    if "hertz" in r:
+        h = r["hertz"]
+        lines.append(
+            f"| Hertz, one 20 s response | {h['one_20s_response_s']:.2f} s (CPU "
+            f"{h['one_20s_response_cpu_s']:.2f} s; {h['speedup_vs_solve_ivp']:.1f}x solve_ivp "
+            "DOP853) | <= 0.5 s |"
+        )
+        lines.append(
+            f"| Hertz, Fig. 10 curves ({h['fig10_responses']} responses, 2 processes, CPU "
+            f"{h['fig10_curves_cpu_s']:.1f} s) "
+            f"| {h['fig10_curves_s']:.1f} s | <= 30 s |"
         )
     if "cli" in r:
         c = r["cli"]["elevib_simulate_s"]

@@ -105,6 +105,12 @@ def _parser() -> argparse.ArgumentParser:
         help="height above the centroid of the acceleration output [m] (default 0)",
     )
     s.add_argument("--initial-state", default="rest", choices=("rest", "static", "periodic"))
+    s.add_argument(
+        "--contact",
+        default="linear",
+        choices=("linear", "hertz"),
+        help="tyre: linear spring k1 (the paper's model, default) or Hertz with lift-off",
+    )
     s.add_argument("--out", type=Path, help="write the time series (CSV) to this file")
     s.add_argument("--json", action="store_true", help="print JSON")
     s.add_argument("--rail-left", type=Path, help="survey CSV of the left rail (shoes 1, 2)")
@@ -145,6 +151,7 @@ SUBCOMMAND_MODULES: tuple[str, ...] = (
     "elevib.reports.cmd_export",
     "elevib.reports.cmd_ride",
     "elevib.reports.cmd_study",
+    "elevib.reports.cmd_validity",
 )
 
 
@@ -232,16 +239,23 @@ def cmd_simulate(args) -> int:
         _check_writable(args.out)
     rails = rails_for(args.rail_left, args.rail_right, args.params, args.travel)
     outs = ("a_h", "x", "theta", "F1", "F2", "F3", "F4")
-    r = response(
-        p,
-        args.excitation,
-        args.distribution,
-        args.amplitude_mm * 1e-3,
-        s,
-        outputs=outs,
-        final_state=False,
-        inputs=None if rails is None else case_inputs(rails, p, s),
-    )
+    if args.contact == "hertz":
+        if rails is not None:
+            raise UsageError("--contact hertz takes the paper's rail models, not --rail-left/right")
+        from elevib.sim.hertz import case_response
+
+        r = case_response(p, args.excitation, args.distribution, args.amplitude_mm * 1e-3, s)
+    else:
+        r = response(
+            p,
+            args.excitation,
+            args.distribution,
+            args.amplitude_mm * 1e-3,
+            s,
+            outputs=outs,
+            final_state=False,
+            inputs=None if rails is None else case_inputs(rails, p, s),
+        )
     a = r["a_h"]
     res = {
         "case": {
@@ -265,6 +279,10 @@ def cmd_simulate(args) -> int:
         "exceeds_limit": bool(metric(a, s) > LIMIT),
         "max_contact_force_change_N": float(max(abs(r[f"F{i}"]).max() for i in range(1, 5))),
     }
+    from elevib.sim.hertz import contact_summary
+
+    res["case"]["contact"] = args.contact
+    res.update(contact_summary(p, r))
     if args.out is not None:
         from elevib.reports.io import write_csv
 

@@ -554,7 +554,19 @@ def compute_instrument(p: Parameters, s: Settings) -> dict:
     """The instrument reading (:mod:`reports.instrument_results`)."""
     from elevib.reports.instrument_results import compute_instrument as run
 
+
+def compute_validity(p: Parameters, s: Settings) -> dict:
+    """Where the linear model loses contact (:func:`reports.compute_contact.compute_validity`)."""
+    from elevib.reports.compute_contact import compute_validity as run
+
     return run(p, s)
+
+
+def compute_nonlinear(p: Parameters, s: Settings, series: dict) -> dict:
+    """The Hertz model with lift-off (:func:`reports.compute_contact.compute_nonlinear`)."""
+    from elevib.reports.compute_contact import compute_nonlinear as run
+
+    return run(p, s, series)
 
 
 TARGETS: dict[str, Callable] = {
@@ -572,8 +584,10 @@ TARGETS: dict[str, Callable] = {
     "hypotheses": compute_hypotheses,
     "printed": compute_printed,
     "instrument": compute_instrument,
+    "validity": compute_validity,
+    "nonlinear": compute_nonlinear,
 }
-SERIES_TARGETS = ("fig8", "fig9")
+SERIES_TARGETS = ("fig8", "fig9", "nonlinear")
 
 
 def run_target(name: str, params: Parameters, settings: Settings, out_dir: Path) -> Path:

@@ -273,6 +273,9 @@ def build(out_dir: Path, params_file: str | None, audit_dir: Path) -> Path:
     r["best_hypothesis"] = hypothesis_scores(r)
     r["headline_by_id"] = {row["id"]: row for row in r["headline"]}
     r["by_figure"] = figure_verdicts(r["headline"])
+    from elevib.reports import contact_results
+
+    r["tyre_contact"] = contact_results.section(contact_results.load(out_dir / "data"))
     r["errata"] = _errata(r)
     r["summary"] = summary(r["headline"], r["audit"], r["best_hypothesis"], r["errata"])
     r["vocabulary"] = vocabulary.as_record()

@@ -138,6 +138,14 @@ FIGURES = (
         "(b).",
         ("instrument",),
     ),
+    Figure(
+        "liftoff",
+        None,
+        "A stepped rail past lift-off",
+        "One stepped case past the amplitude where the linear tyre would pull on the rail: the "
+        "tyre forces of the Hertz model (with lift-off) and of the linear model, and the gap.",
+        ("nonlinear",),
+    ),
 )
 FIGURE_NAMES = tuple(f.name for f in FIGURES)
 FIGURES_BY_NAME = {f.name: f for f in FIGURES}
@@ -160,6 +168,8 @@ DATA_NAMES = (
     "hypotheses",
     "printed",
     "instrument",
+    "validity",
+    "nonlinear",
 )
 
 #: The report's sections: (anchor, heading).
@@ -173,6 +183,7 @@ SECTIONS = (
     ("headline", "7. The headline table"),
     ("hypotheses", "8. Why we disagree"),
     ("discussion", "9. Discussion and how to reproduce"),
+    ("contact", "10. Tyre contact: where the linear model holds"),
     ("appendix", "Appendix: the audit tables"),
 )
 

@@ -270,7 +270,7 @@ def test_templates_type_no_computed_number(path):
 
 
 def test_vocabulary_matches_the_makefile():
-    make = (ROOT / "Makefile").read_text()
+    make = (ROOT / "Makefile").read_text().replace("\\\n", " ")  # join continued lines
     figs = re.search(r"^FIG_NAMES\s*:=\s*(.+)$", make, re.M).group(1).split()
     data = re.search(r"^DATA_NAMES\s*:=\s*(.+)$", make, re.M).group(1).split()
     assert tuple(figs) == vocabulary.FIGURE_NAMES
