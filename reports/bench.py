@@ -387,6 +387,7 @@ def _print_table(r: dict) -> None:
             f"{b['recurrence_cases_per_s']:.0f} cases/s "
             f"({b['recurrence_flops_per_case'] / 1e6:.2f} Mflop a case); single-case solver "
             f"{b['single_case_solver_cases_per_s']:.0f} cases/s | |"
+        )
     if "hertz" in r:
         h = r["hertz"]
         lines.append(

@@ -554,6 +554,8 @@ def compute_instrument(p: Parameters, s: Settings) -> dict:
     """The instrument reading (:mod:`reports.instrument_results`)."""
     from elevib.reports.instrument_results import compute_instrument as run
 
+    return run(p, s)
+
 
 def compute_validity(p: Parameters, s: Settings) -> dict:
     """Where the linear model loses contact (:func:`reports.compute_contact.compute_validity`)."""

@@ -123,7 +123,7 @@ def _liftoff_series(
 ) -> dict:
     """Tyre forces (Hertz and linear, ``P0 + s_i F_i``) and gaps [mm] in ``window``, at
     :data:`LIFTOFF_FS`."""
-    sw = s.with_(fs=LIFTOFF_FS, duration=window[1])
+    sw = s.replace(fs=LIFTOFF_FS, duration=window[1])
     r = hz.case_response(p, ex, DISTRIBUTION, h_mm * 1e-3, sw)
     lin = response(p, ex, DISTRIBUTION, h_mm * 1e-3, sw, outputs=("F1", "F2", "F3", "F4"))
     sel = r.t >= window[0] - 1e-12

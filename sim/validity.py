@@ -89,7 +89,7 @@ def contact_loss(
     """
     if state not in STATES:
         raise ValueError(f"state = {state!r}: must be one of {', '.join(STATES)}")
-    s = (settings or Settings()).with_(fs=FS, initial_state=STATES[state])
+    s = (settings or Settings()).replace(fs=FS, initial_state=STATES[state])
     r = response(
         p, excitation, distribution, H_UNIT, s, outputs=("F1", "F2", "F3", "F4"), final_state=False
     )
