@@ -83,6 +83,7 @@ def section(data: dict) -> dict:
     st = n["stiffness_N_per_mm"]
     k_order = st["table1"] <= st["secant"] <= st["tangent"]
     case = {k: val for k, val in n["liftoff_case"].items() if k != "series"}
+    case["off_time_ms"] = [1e3 * t for t in case["off_time_s"]]  # the report states ms
     return {
         "preload_N": v["preload_N"],
         "delta0_mm": n["delta0_mm"],
@@ -104,7 +105,11 @@ def section(data: dict) -> dict:
         "paper_higher": all(paper[m] > limits["table1"][m] for m in MODELS),
         "first_loss_mm": min(inside) if inside else None,
         "hertz": {
-            k: n[k] for k in ("amplitudes_mm", "pp", "min_contact_N", "liftoffs", "limit_mm")
+            **{k: n[k] for k in ("amplitudes_mm", "pp", "min_contact_N", "liftoffs", "limit_mm")},
+            # lift-offs of all four rail models at each amplitude (the table's last column)
+            "liftoffs_all_models": [
+                sum(n["liftoffs"][m][i] for m in MODELS) for i in range(len(n["amplitudes_mm"]))
+            ],
         },
         "limits": limits,
         "ratio_to_paper": ratio,

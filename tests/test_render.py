@@ -9,8 +9,6 @@ from __future__ import annotations
 
 import json
 import re
-import subprocess
-import sys
 from html.parser import HTMLParser
 from pathlib import Path
 
@@ -41,25 +39,10 @@ VOID = {
 }
 
 
-def _run(*args: str) -> None:
-    subprocess.run(
-        [sys.executable, "-m", *args], cwd=ROOT, check=True, capture_output=True, text=True
-    )
-
-
 @pytest.fixture(scope="module")
-def built(tmp_path_factory) -> Path:
-    """A report folder built from scratch: data, results.json, report.md, report.html."""
-    from elevib.reports.audit_tables import write_tables
-    from elevib.reports.results import DATA
-
-    out = tmp_path_factory.mktemp("report")
-    write_tables(out / "tables")
-    _run("elevib.reports.derivation_doc", "--out", str(out))
-    _run("elevib.reports.compute", *DATA, "validity", "nonlinear", "--out", str(out))
-    _run("elevib.reports.results", "--out", str(out), "--audit", str(out / "tables"))
-    _run("elevib.reports.render", "--results", str(out / "results.json"), "--out", str(out))
-    return out
+def built(table1_report) -> Path:
+    """A report folder built from scratch (the shared session build of ``conftest.py``)."""
+    return table1_report
 
 
 @pytest.fixture(scope="module")

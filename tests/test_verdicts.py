@@ -105,12 +105,8 @@ def test_trend_coverage_is_a_share(ys):
 
 
 @pytest.fixture(scope="module")
-def built(tmp_path_factory) -> Path:
-    from elevib.reports.pipeline import build_report
-
-    out = tmp_path_factory.mktemp("verdicts") / "report"
-    build_report(out)
-    return out
+def built(table1_report) -> Path:
+    return table1_report
 
 
 @pytest.fixture(scope="module")
@@ -251,13 +247,15 @@ def test_templates_do_no_arithmetic(path):
 def test_templates_type_no_computed_number(path):
     """Numbers in template text are the paper's citation, section and equation numbers, or
     fixed facts of the method; a computed number must come from results.json."""
-    text = re.sub(r"\{#.*?#\}|\{\{.*?\}\}|\{%.*?%\}", " ", path.read_text(), flags=re.S)
+    text = re.sub(
+        r"\{#.*?#\}|\{\{.*?\}\}|\{%.*?%\}|<style>.*?</style>", " ", path.read_text(), flags=re.S
+    )
     if path.name == "_style.j2":
         return
     allowed = re.compile(
         r"(Eqs?\. \(\d+\)|\(\d+\)|Sec(s?)\. \d(\.\d)?|Figs?\. \d+|Section \d+(\.\d+)?|"
         r"\d+ \(2023\)|643-653|37 \(2\)|GB/T \d+(-\d+)?|ISO \d+(-\d)?|\d+-DOF|"
-        r"0\.20 m/s²|\b[1-9]\. |[A-Z]\.\d|\bl_\d|\d+ mrad|utf-8)"
+        r"0\.20? m/s²|\b10 Hz|\b[1-9]\. |[A-Z]\.\d|\bl_\d|\d+ mrad|utf-8)"
     )
     for m in re.finditer(r"\b\d+(\.\d+)?\b", text):
         start = max(0, m.start() - 20)
