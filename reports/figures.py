@@ -311,14 +311,18 @@ def plot_fig8(data_dir: Path) -> Figure:
 
 @_styled
 def plot_fig9(data_dir: Path) -> Figure:
-    """Fig. 9 (a)-(d): acceleration against time for each rail model at H = 1.0-3.5 mm.
+    """Fig. 9 (a)-(d): acceleration against time for each rail model, at the smallest, a middle
+    and the largest amplitude of ``fig9.json``.
 
     Reads ``fig9.json`` and ``fig9_series.csv``; every sample enters through a min/max envelope
     (:func:`envelope`), so no peak is lost.
     """
     d = read_json(data_dir / "fig9.json")
     s = read_csv(data_dir / "fig9_series.csv")
-    amps = d["amplitudes_mm"]
+    # The response is linear in H (Fig. 10): the smallest, a middle and the largest amplitude
+    # show it; all six on top of each other would hide the shapes.
+    every = d["amplitudes_mm"]
+    amps = [every[0], every[len(every) // 2], every[-1]]
     models = _models(d["pp"])
     cmap = matplotlib.colormaps["viridis"]
     colors = [cmap(0.9 * i / max(len(amps) - 1, 1)) for i in range(len(amps))]

@@ -159,11 +159,11 @@ def test_limit_line_where_the_paper_draws_it(data_dir):
     assert fg.LIMIT_LABEL == "GB/T 10058 limit 0.20 m/s²"
 
 
-def test_fig9_draws_every_amplitude(data_dir):
+def test_fig9_draws_three_amplitudes(data_dir):
     fig = fg.plot_fig9(data_dir)
     panels = [ax for ax in fig.axes if ax.get_lines()]
     assert len(panels) == 6  # the four rail models, and stepped and pulsed with Hertz contact
-    assert all(len(ax.get_lines()) == 6 for ax in panels)
+    assert all(len(ax.get_lines()) == 3 for ax in panels)  # smallest, middle, largest H
     assert [ax.get_title(loc="left")[:3] for ax in panels] == [f"({c})" for c in "abcdef"]
 
 
