@@ -240,6 +240,27 @@ def _claims() -> list[dict]:
     ]
 
 
+#: Units the report shows the audit's SI values in, as the paper prints them: (SI unit, largest
+#: SI magnitude shown this way, display unit, factor).
+DISPLAY_UNITS = (("m", 0.1, "mm", 1e3), ("N/m", math.inf, "N/mm", 1e-3))
+
+
+def _display_units(row: dict) -> dict:
+    """A claims-audit row with its values in the paper's units (deflections in mm, stiffnesses
+    in N/mm); the CSV keeps SI.  The ratio does not change."""
+    for si, largest, shown, factor in DISPLAY_UNITS:
+        values = [row[k] for k in ("paper", "ours") if row.get(k) not in ("", None)]
+        if row.get("unit") != si or not values:
+            continue
+        numbers = [float(v) for v in values]
+        if all(abs(x) < largest for x in numbers if math.isfinite(x)):
+            for k in ("paper", "ours"):
+                if row.get(k) not in ("", None) and math.isfinite(float(row[k])):
+                    row[k] = repr(float(row[k]) * factor)
+            row["unit"] = shown
+    return row
+
+
 def _audit_records(audit_dir: Path) -> dict:
     import pandas as pd
 
@@ -248,6 +269,7 @@ def _audit_records(audit_dir: Path) -> dict:
         f = audit_dir / f"audit_{name}.csv"
         df = pd.read_csv(f, keep_default_na=False, dtype=str)
         out[name] = df.to_dict(orient="records")
+    out["claims"] = [_display_units(row) for row in out["claims"]]
     summary = {}
     for name, recs in out.items():
         counts: dict[str, int] = {}
