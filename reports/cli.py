@@ -38,17 +38,27 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
-def _float_in(name: str, lo: float, hi: float, lo_open: bool = False):
+def _option(name: str, quantity: str, scale: float = 1.0, unit: str | None = None):
+    """An argparse type checking a number against row ``quantity`` of the one range table.
+
+    ``scale`` converts the option's unit to SI (``--amplitude-mm``: 1e-3), so the option, the
+    parameter file and the sweeps share :data:`elevib.sim.limits.RANGES`.
+    """
+
     def parse(text: str) -> float:
+        from elevib.sim.limits import RANGES, LimitError
+
+        rng = RANGES[quantity]
         try:
             v = float(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} = {text!r}: not a number") from None
-        ok = (v > lo if lo_open else v >= lo) and v <= hi and math.isfinite(v)
-        if not ok:
-            left = "(" if lo_open else "["
-            raise argparse.ArgumentTypeError(f"{name} = {text}: must be in {left}{lo:g}, {hi:g}]")
-        return v
+            raise argparse.ArgumentTypeError(
+                f"{name} = {text!r}: not a number; must be {rng.text(scale, unit)}"
+            ) from None
+        try:
+            return rng.check(v, name, scale, unit)
+        except LimitError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
 
     return parse
 
@@ -70,6 +80,9 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--version", action="version", version=f"elevib {ver}")
     ap.add_argument("-q", "--quiet", action="store_true", help="print only results and errors")
     ap.add_argument("-v", "--verbose", action="store_true", help="also print what is done")
+    ap.add_argument(
+        "--debug", action="store_true", help="show the traceback of an unexpected error"
+    )
     sub = ap.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
     def add(name: str, help_: str, examples: str | None = None) -> argparse.ArgumentParser:
@@ -93,14 +106,14 @@ def _parser() -> argparse.ArgumentParser:
     )
     s.add_argument(
         "--amplitude-mm",
-        type=_float_in("--amplitude-mm", 0.0, 100.0),
-        default=1.0,
-        help="rail amplitude H [mm], 0-100 (default 1)",
+        type=_option("--amplitude-mm", "amplitude", 1e-3, "mm"),
+        default=None,
+        help="rail amplitude H [mm], 0-100 (default: [run] amplitude of the parameter file)",
     )
     _common(s)
     s.add_argument(
         "--height",
-        type=_float_in("--height", -100.0, 100.0),
+        type=_option("--height", "height"),
         default=0.0,
         help="height above the centroid of the acceleration output [m] (default 0)",
     )
@@ -120,14 +133,19 @@ def _parser() -> argparse.ArgumentParser:
     w.add_argument("variable", choices=("amplitude", "velocity", "load", "spacing", "k2"))
     w.add_argument("--from", dest="start", type=float, required=True)
     w.add_argument("--to", dest="stop", type=float, required=True)
-    w.add_argument("--step", type=_float_in("--step", 0.0, 1e9, lo_open=True), required=True)
+    w.add_argument("--step", type=_option("--step", "sweep_step", unit=""), required=True)
     w.add_argument(
         "--excitation", default="stepped", choices=("sinusoidal", "triangular", "stepped", "pulsed")
     )
     w.add_argument(
         "--distribution", default="unilateral", choices=("parallel", "symmetrical", "unilateral")
     )
-    w.add_argument("--amplitude-mm", type=_float_in("--amplitude-mm", 0.0, 100.0), default=1.0)
+    w.add_argument(
+        "--amplitude-mm",
+        type=_option("--amplitude-mm", "amplitude", 1e-3, "mm"),
+        default=None,
+        help="rail amplitude H [mm] (default: [run] amplitude of the parameter file)",
+    )
     _common(w)
     w.add_argument("--json", action="store_true", help="print JSON")
     for module in _subcommand_modules():
@@ -151,18 +169,18 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--params", type=Path, help="parameter file (TOML, paper units)")
     p.add_argument(
         "--velocity",
-        type=_float_in("--velocity", 0.0, 20.0, lo_open=True),
+        type=_option("--velocity", "velocity"),
         help="running velocity v0 [m/s], (0, 20] (default: parameter file)",
     )
     p.add_argument(
         "--duration",
-        type=_float_in("--duration", 0.0, 3600.0, lo_open=True),
+        type=_option("--duration", "duration"),
         default=20.0,
         help="record length [s], (0, 3600] (default 20)",
     )
     p.add_argument(
         "--fs",
-        type=_float_in("--fs", 0.0, 1e6, lo_open=True),
+        type=_option("--fs", "fs"),
         default=1000.0,
         help="sampling rate [Hz] (default 1000)",
     )
@@ -175,6 +193,11 @@ def _params(path: Path | None, velocity: float | None):
 
     p = load_parameters(path)
     return p.replace(v0=velocity) if velocity is not None else p
+
+
+def _amplitude_m(args, p) -> float:
+    """``--amplitude-mm`` in m, or the parameter file's ``[run] amplitude`` when not given."""
+    return p.amplitude if args.amplitude_mm is None else args.amplitude_mm * 1e-3
 
 
 def _settings(args):
@@ -221,22 +244,18 @@ def cmd_simulate(args) -> int:
     s = _settings(args)
     if args.out is not None:
         _check_writable(args.out)
+    amplitude = _amplitude_m(args, p)
     outs = ("a_h", "x", "theta", "F1", "F2", "F3", "F4")
     r = response(
-        p,
-        args.excitation,
-        args.distribution,
-        args.amplitude_mm * 1e-3,
-        s,
-        outputs=outs,
-        final_state=False,
+        p, args.excitation, args.distribution, amplitude, s, outputs=outs, final_state=False
     )
     a = r["a_h"]
+    value = metric(a, s)
     res = {
         "case": {
             "excitation": args.excitation,
             "distribution": args.distribution,
-            "amplitude_mm": args.amplitude_mm,
+            "amplitude_mm": amplitude * 1e3,
             "velocity_m_s": p.v0,
             "duration_s": s.duration,
             "fs_Hz": s.fs,
@@ -244,13 +263,13 @@ def cmd_simulate(args) -> int:
             "initial_state": s.initial_state,
             "params": str(args.params or "Table 1"),
         },
-        "metric": {"name": s.metric, "weighting": s.weighting, "value_m_s2": metric(a, s)},
+        "metric": {"name": s.metric, "weighting": s.weighting, "value_m_s2": value},
         "peak_to_peak_literal_m_s2": mt.peak_to_peak_literal(a),
         "iso18738_max_peak_to_peak_m_s2": _or_nan(mt.max_peak_to_peak, a),
         "iso18738_a95_m_s2": _or_nan(mt.a95, a),
         "max_abs_acceleration_m_s2": float(abs(a).max()),
         "limit_m_s2": LIMIT,
-        "exceeds_limit": bool(metric(a, s) > LIMIT),
+        "exceeds_limit": bool(value > LIMIT),
         "max_contact_force_change_N": float(max(abs(r[f"F{i}"]).max() for i in range(1, 5))),
     }
     if args.out is not None:
@@ -280,6 +299,9 @@ def cmd_simulate(args) -> int:
 
 
 def _or_nan(f, a) -> float:
+    """An ISO metric, 0 for a record of zeros, NaN (JSON null) when it has too few crossings."""
+    if not abs(a).max() > 0:
+        return 0.0  # exact: no excitation, no peaks
     try:
         return float(f(a))
     except ValueError:
@@ -303,6 +325,7 @@ def cmd_modes(args) -> int:
         {
             "index": m.index,
             "name": m.name,
+            "f_natural_Hz": m.f_natural,
             "f_undamped_Hz": m.f_undamped,
             "f_damped_Hz": m.f_damped,
             "zeta": m.zeta,
@@ -314,31 +337,62 @@ def cmd_modes(args) -> int:
         print(json.dumps(rows, indent=1))
     else:
         print(
-            f"{'#':>2}  {'mode':34s} {'f_undamped':>11s} {'f_damped':>9s} {'zeta':>7s}   "
-            "shape [x, theta, x1, x2, x3, x4]"
+            f"{'#':>2}  {'mode':34s} {'f_natural':>10s} {'f_undamped':>11s} {'f_damped':>9s} "
+            f"{'zeta':>7s}   shape [x, theta, x1, x2, x3, x4]"
         )
         for r in rows:
             shape = " ".join(f"{v:+.3f}" for v in r["shape"])
             print(
-                f"{r['index']:>2}  {r['name']:34s} {r['f_undamped_Hz']:9.3f} Hz "
-                f"{r['f_damped_Hz']:7.3f} Hz {r['zeta']:7.4f}   [{shape}]"
+                f"{r['index']:>2}  {r['name']:34s} {r['f_natural_Hz']:7.3f} Hz "
+                f"{r['f_undamped_Hz']:8.3f} Hz {r['f_damped_Hz']:6.3f} Hz {r['zeta']:7.4f}   "
+                f"[{shape}]"
             )
+        if not args.quiet:
+            print(MODES_LEGEND)
     return 0
+
+
+#: What the three frequencies of ``elevib modes`` are (printed under the table).
+MODES_LEGEND = (
+    "f_natural = |lambda|/2pi of the damped eigenvalue lambda of A; f_undamped = "
+    "sqrt(eig(M^-1 K))/2pi without damping; f_damped = Im(lambda)/2pi = "
+    "f_natural sqrt(1 - zeta^2), the frequency of free oscillation. f_damped can exceed "
+    "f_undamped slightly: damping that is not proportional couples the modes and shifts "
+    "|lambda| itself."
+)
 
 
 def cmd_sweep(args) -> int:
     import numpy as np
 
-    from elevib.sim.sweep import VARIABLES, sweep
+    from elevib.sim.limits import RANGES
+    from elevib.sim.run import check_budget
+    from elevib.sim.sweep import VARIABLES, apply_variable, sweep
 
+    var = VARIABLES[args.variable]
+    rng = RANGES[var.quantity]
+    for opt, v in (("--from", args.start), ("--to", args.stop)):
+        rng.check(v, f"sweep {args.variable} {opt}", var.scale, var.unit)
     if args.stop < args.start:
         raise UsageError(f"--to = {args.stop:g} must be >= --from = {args.start:g}")
-    n = int(math.floor((args.stop - args.start) / args.step + 1e-9)) + 1
-    if n > 100_000:
-        raise UsageError(f"the sweep has {n} points: at most 100000 (use a larger --step)")
+    span = (args.stop - args.start) / args.step
+    if span >= 100_000:
+        raise UsageError(
+            f"the sweep has {math.floor(span) + 1:.0f} points: at most 100000 (use a larger --step)"
+        )
+    n = int(math.floor(span + 1e-9)) + 1
     values = np.round(args.start + args.step * np.arange(n), 12)
     p = _params(args.params, args.velocity)
     s = _settings(args)
+    amplitude = _amplitude_m(args, p)
+    # Every point must be a valid case and fit the budgets: check the two ends before any work.
+    for v in (values[0], values[-1]):
+        q = (
+            p
+            if args.variable == "amplitude"
+            else apply_variable(p, args.variable, float(v) * var.scale)
+        )
+        check_budget(q, args.excitation, s)
     bar = _Progress(n, enabled=sys.stderr.isatty() and not args.quiet)
     pts = list(
         sweep(
@@ -346,14 +400,14 @@ def cmd_sweep(args) -> int:
             values,
             excitation=args.excitation,
             distribution=args.distribution,
-            amplitude=args.amplitude_mm * 1e-3,
+            amplitude=amplitude,
             params=p,
             settings=s,
             progress=bar.update,
         )
     )
     bar.close()
-    unit = VARIABLES[args.variable].unit
+    unit = var.unit
     if args.json:
         print(
             json.dumps(
@@ -392,15 +446,9 @@ class _Progress:
 
 
 def _check_writable(path: Path) -> None:
-    parent = path.resolve().parent
-    if not parent.is_dir():
-        raise UsageError(f"--out {path}: folder {parent} does not exist")
-    if path.is_dir():
-        raise UsageError(f"--out {path}: is a folder, not a file")
-    import os
+    from elevib.sim.limits import check_output_path
 
-    if not os.access(parent, os.W_OK):
-        raise UsageError(f"--out {path}: folder {parent} is not writable")
+    check_output_path(path, "--out")
 
 
 COMMANDS = {
@@ -446,11 +494,39 @@ def main(argv: list[str] | None = None) -> int:
         return code
     except UsageError as e:
         print(f"elevib {args.command}: error: {e}", file=sys.stderr)
-    except ValueError as e:  # ParameterError included: one line naming the input and range
-        print(f"elevib {args.command}: error: {e}", file=sys.stderr)
+    except ValueError as e:  # ParameterError, LimitError: one line naming the input and range
+        if args.debug:
+            raise
+        print(f"elevib {args.command}: error: {_one_line(e)}", file=sys.stderr)
     except OSError as e:
-        print(f"elevib {args.command}: error: {e.filename or ''}: {e.strerror}", file=sys.stderr)
+        where = f"{e.filename}: " if e.filename else ""
+        print(f"elevib {args.command}: error: {where}{e.strerror or e}", file=sys.stderr)
+    except MemoryError:
+        if args.debug:
+            raise
+        print(
+            f"elevib {args.command}: error: out of memory (ask for a shorter record, a lower "
+            "--fs or fewer points)",
+            file=sys.stderr,
+        )
+    except KeyboardInterrupt:
+        print(f"elevib {args.command}: interrupted", file=sys.stderr)
+        return 130
+    except Exception as e:  # anything else: one line naming what failed, --debug for more
+        if args.debug:
+            raise
+        print(
+            f"elevib {args.command}: error: {type(e).__name__}: {_one_line(e)} "
+            "(an internal error; --debug shows the traceback)",
+            file=sys.stderr,
+        )
     return 2
+
+
+def _one_line(exc: BaseException) -> str:
+    """The first line of an exception's message (never empty)."""
+    text = str(exc).strip()
+    return text.splitlines()[0] if text else type(exc).__name__
 
 
 if __name__ == "__main__":

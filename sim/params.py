@@ -27,6 +27,7 @@ from pathlib import Path
 from typing import Any
 
 from elevib.sim._kernels import PARAMETER_NAMES
+from elevib.sim.limits import RANGES, LimitError, Range, read_input_file
 
 __all__ = [
     "DEFAULT_FILE",
@@ -59,10 +60,9 @@ class Spec:
         Unit in the file (the paper's) and in :class:`Parameters`.
     scale : float
         ``SI value = file value * scale``.
-    low, high : float
-        Allowed open/closed interval, see ``low_open`` and ``high_open``.
-    low_open, high_open : bool
-        Whether the bound itself is excluded.
+    quantity : str
+        The row of :data:`elevib.sim.limits.RANGES` the value is checked against (in SI), the
+        same row as every other input of that quantity (``--velocity``, ``sweep velocity``).
     doc : str
         What the quantity is, with its source in the paper.
     """
@@ -73,10 +73,7 @@ class Spec:
     unit: str
     si_unit: str
     scale: float
-    low: float
-    high: float
-    low_open: bool
-    high_open: bool
+    quantity: str
     doc: str
 
     @property
@@ -84,79 +81,74 @@ class Spec:
         """``section.key``."""
         return f"{self.section}.{self.key}"
 
+    @property
+    def range(self) -> Range:
+        """The allowed range (SI)."""
+        return RANGES[self.quantity]
+
     def range_text(self) -> str:
-        """The allowed range in words, e.g. ``> 0`` or ``in (-1, 0.5)``."""
-        if math.isinf(self.high):
-            return f"{'>' if self.low_open else '>='} {self.low:g}"
-        lo = "(" if self.low_open else "["
-        hi = ")" if self.high_open else "]"
-        return f"in {lo}{self.low:g}, {self.high:g}{hi}"
+        """The allowed range in words in the file's unit, e.g. ``in (0, 20] m/s``."""
+        return self.range.text(self.scale, self.unit)
 
     def admits(self, value: float) -> bool:
-        """Whether a finite ``value`` is allowed (bounds are 0 or dimensionless: any unit)."""
-        above = value > self.low if self.low_open else value >= self.low
-        below = value < self.high if self.high_open else value <= self.high
-        return above and below
+        """Whether ``value`` (in the file's unit) is allowed."""
+        return self.range.admits(float(value) * self.scale)
 
 
-def _spec(section, key, field, unit, si_unit, scale, kind, doc) -> Spec:
-    bounds = {
-        "positive": (0.0, math.inf, True, True),
-        "nonnegative": (0.0, math.inf, False, True),
-        "poisson": (-1.0, 0.5, True, True),
-        "fraction": (0.0, 1.0, True, True),
-    }[kind]
-    return Spec(section, key, field, unit, si_unit, scale, *bounds, doc)
+def _spec(section, key, field, unit, si_unit, scale, quantity, doc) -> Spec:
+    if quantity not in RANGES:  # pragma: no cover - a typo in the table below
+        raise KeyError(quantity)
+    return Spec(section, key, field, unit, si_unit, scale, quantity, doc)
 
 
 #: Every key of the parameter file, in file order.
 # fmt: off
 SPECS: tuple[Spec, ...] = (
-    _spec("cabin", "m_a", "m_a", "kg", "kg", 1.0, "positive",
+    _spec("cabin", "m_a", "m_a", "kg", "kg", 1.0, "mass",
           "cabin + frame mass with half the rated load (Table 1)"),
-    _spec("cabin", "m_b", "m_b", "kg", "kg", 1.0, "positive",
+    _spec("cabin", "m_b", "m_b", "kg", "kg", 1.0, "mass",
           "mass of one guide-shoe seat (Table 1)"),
-    _spec("cabin", "J", "J", "kg*m^2", "kg*m^2", 1.0, "positive",
+    _spec("cabin", "J", "J", "kg*m^2", "kg*m^2", 1.0, "inertia",
           "moment of inertia of the cabin system (Table 1)"),
-    _spec("cabin", "l1", "l1", "m", "m", 1.0, "positive",
+    _spec("cabin", "l1", "l1", "m", "m", 1.0, "distance",
           "centroid to top guide shoes (Table 1)"),
-    _spec("cabin", "l2", "l2", "m", "m", 1.0, "positive",
+    _spec("cabin", "l2", "l2", "m", "m", 1.0, "distance",
           "centroid to bottom guide shoes (Table 1)"),
-    _spec("cabin", "load_in_m_a", "load_in_m_a", "kg", "kg", 1.0, "nonnegative",
+    _spec("cabin", "load_in_m_a", "load_in_m_a", "kg", "kg", 1.0, "load",
           "passenger load included in m_a (Table 1 note: 1000 kg)"),
-    _spec("cabin", "rated_load", "rated_load", "kg", "kg", 1.0, "positive",
+    _spec("cabin", "rated_load", "rated_load", "kg", "kg", 1.0, "mass",
           "rated capacity (Sec. 2: 2000 kg)"),
-    _spec("shoe", "m1", "m1", "kg", "kg", 1.0, "positive", "guide-shoe roller mass (Table 1)"),
-    _spec("shoe", "k1", "k1", "N/mm", "N/m", 1e3, "positive",
+    _spec("shoe", "m1", "m1", "kg", "kg", 1.0, "mass", "guide-shoe roller mass (Table 1)"),
+    _spec("shoe", "k1", "k1", "N/mm", "N/m", 1e3, "stiffness",
           "equivalent roller stiffness (Table 1)"),
-    _spec("shoe", "k2", "k2", "N/mm", "N/m", 1e3, "positive",
+    _spec("shoe", "k2", "k2", "N/mm", "N/m", 1e3, "stiffness",
           "guide-shoe spring stiffness (Table 1)"),
-    _spec("shoe", "c1", "c1", "N*s/m", "N*s/m", 1.0, "nonnegative",
+    _spec("shoe", "c1", "c1", "N*s/m", "N*s/m", 1.0, "damping",
           "equivalent roller damping (Table 1)"),
-    _spec("shoe", "c2", "c2", "N*s/m", "N*s/m", 1.0, "nonnegative",
+    _spec("shoe", "c2", "c2", "N*s/m", "N*s/m", 1.0, "damping",
           "guide-shoe base damping (Table 1)"),
-    _spec("run", "v0", "v0", "m/s", "m/s", 1.0, "positive", "running velocity (Sec. 3.1)"),
-    _spec("run", "delta_l", "delta_l", "m", "m", 1.0, "positive",
+    _spec("run", "v0", "v0", "m/s", "m/s", 1.0, "velocity", "running velocity (Sec. 3.1)"),
+    _spec("run", "delta_l", "delta_l", "m", "m", 1.0, "spacing",
           "bracket spacing (Sec. 2.3)"),
-    _spec("run", "amplitude", "amplitude", "mm", "m", 1e-3, "nonnegative",
+    _spec("run", "amplitude", "amplitude", "mm", "m", 1e-3, "amplitude",
           "excitation amplitude H (Secs. 3.1, 3.3, 3.4)"),
-    _spec("roller", "r0", "r0", "mm", "m", 1e-3, "positive", "roller outer radius (Sec. 2.4)"),
-    _spec("roller", "r1", "r1", "mm", "m", 1e-3, "positive", "roller inner radius (Sec. 2.4)"),
-    _spec("roller", "thickness", "delta_r", "mm", "m", 1e-3, "positive",
+    _spec("roller", "r0", "r0", "mm", "m", 1e-3, "distance", "roller outer radius (Sec. 2.4)"),
+    _spec("roller", "r1", "r1", "mm", "m", 1e-3, "distance", "roller inner radius (Sec. 2.4)"),
+    _spec("roller", "thickness", "delta_r", "mm", "m", 1e-3, "distance",
           "roller thickness delta_r (Sec. 2.4)"),
-    _spec("roller", "E", "E1", "MPa", "Pa", 1e6, "positive",
+    _spec("roller", "E", "E1", "MPa", "Pa", 1e6, "modulus",
           "elastic modulus of the roller E1 (Sec. 2.4)"),
     _spec("roller", "nu", "nu1", "", "", 1.0, "poisson",
           "Poisson's ratio of the roller nu1 (Sec. 2.4)"),
     _spec("roller", "strain_limit", "strain_limit", "", "", 1.0, "fraction",
           "maximum radial strain of the roller (Sec. 2.4)"),
-    _spec("rail", "E", "E2", "GPa", "Pa", 1e9, "positive",
+    _spec("rail", "E", "E2", "GPa", "Pa", 1e9, "modulus",
           "elastic modulus of the rail E2 (Sec. 2.4)"),
     _spec("rail", "nu", "nu2", "", "", 1.0, "poisson",
           "Poisson's ratio of the rail nu2 (Sec. 2.4)"),
-    _spec("rail", "Ix", "Ix", "mm^4", "m^4", 1e-12, "positive",
+    _spec("rail", "Ix", "Ix", "mm^4", "m^4", 1e-12, "area_moment",
           "rail second moment of area about x (Sec. 2.4)"),
-    _spec("rail", "Iy", "Iy", "mm^4", "m^4", 1e-12, "positive",
+    _spec("rail", "Iy", "Iy", "mm^4", "m^4", 1e-12, "area_moment",
           "rail second moment of area about y (Sec. 2.4)"),
 )
 # fmt: on
@@ -182,21 +174,15 @@ def _with_unit(value: float, unit: str) -> str:
 
 
 def _check_number(spec: Spec, value: Any, unit: str, where: str) -> float:
-    """Return ``value`` as a float or raise a one-line :class:`ParameterError`."""
-    if not _is_number(value):
-        shown = repr(value) if isinstance(value, str) else str(value).lower()
-        kind = f"a number in {unit}" if unit else "a number"
-        raise ParameterError(f"{where}: {spec.name} = {shown}: must be {kind}, {spec.range_text()}")
-    x = float(value)
-    if not math.isfinite(x):
-        raise ParameterError(
-            f"{where}: {spec.name} = {_with_unit(x, unit)}: must be finite, {spec.range_text()}"
-        )
-    if not spec.admits(x):
-        raise ParameterError(
-            f"{where}: {spec.name} = {_with_unit(x, unit)}: must be {spec.range_text()}"
-        )
-    return x
+    """Return ``value`` as a float or raise a one-line :class:`ParameterError`.
+
+    ``unit`` is the file's unit (``spec.unit``) or the SI one (``spec.si_unit``).
+    """
+    scale = spec.scale if unit == spec.unit else 1.0
+    try:
+        return spec.range.check(value, f"{where}: {spec.name}", scale=scale, unit=unit)
+    except LimitError as exc:
+        raise ParameterError(str(exc)) from None
 
 
 def _check_relations(values: Mapping[str, float], unit_of, where_of) -> None:
@@ -436,20 +422,37 @@ class Parameters:
 
 # -- loading --------------------------------------------------------------------------------
 
-_HEADER = re.compile(r"^\s*\[\s*([A-Za-z0-9_\-]+)\s*\]")
-_ASSIGN = re.compile(r"^\s*([A-Za-z0-9_\-]+)\s*=")
+_PART = r"""(?:"(?:[^"\\]|\\.)*"|'[^']*'|[A-Za-z0-9_\-]+)"""
+_DOTTED = rf"{_PART}(?:\s*\.\s*{_PART})*"
+_HEADER = re.compile(rf"^\s*\[\s*({_DOTTED})\s*\]")
+_ASSIGN = re.compile(rf"^\s*({_DOTTED})\s*=")
+
+
+def _parts(dotted: str) -> list[str]:
+    """``'shoe."k2"'`` -> ``["shoe", "k2"]`` (quotes removed; escapes kept as written)."""
+    return [
+        p.strip()[1:-1] if p.strip()[:1] in "\"'" else p.strip() for p in re.findall(_PART, dotted)
+    ]
 
 
 def _line_numbers(text: str) -> dict[tuple[str, str | None], int]:
-    """Cheap map ``(section, key) -> line`` (``(section, None)`` for a header) of a TOML text."""
+    """Cheap map ``(section, key) -> line`` (``(section, None)`` for a header) of a TOML text.
+
+    Bare, quoted (``"k2" = 1``) and dotted keys (``shoe.k2 = 1`` at the top level) are found.
+    """
     lines: dict[tuple[str, str | None], int] = {}
-    section = ""
+    section: list[str] = []
     for number, line in enumerate(text.splitlines(), start=1):
         if m := _HEADER.match(line):
-            section = m.group(1)
-            lines.setdefault((section, None), number)
+            section = _parts(m.group(1))
+            lines.setdefault((".".join(section), None), number)
         elif m := _ASSIGN.match(line):
-            lines.setdefault((section, m.group(1)), number)
+            path = section + _parts(m.group(1))
+            if len(path) == 1:
+                lines.setdefault(("", path[0]), number)
+            else:
+                lines.setdefault((".".join(path[:-1]), path[-1]), number)
+                lines.setdefault((path[0], None), number)
     return lines
 
 
@@ -466,14 +469,11 @@ class _Layer:
 
 
 def _read_file(path: str | Path) -> _Layer:
-    label = str(path)
     try:
-        text = Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ParameterError(f"{label}: parameter file not found") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ParameterError(f"{label}: cannot read parameter file: {exc}") from None
-    return _parse(label, text)
+        text = read_input_file(path, "parameter file")
+    except LimitError as exc:
+        raise ParameterError(str(exc)) from None
+    return _parse(str(path), text)
 
 
 def _parse(label: str, text: str) -> _Layer:
@@ -482,6 +482,8 @@ def _parse(label: str, text: str) -> _Layer:
     except tomllib.TOMLDecodeError as exc:
         hint = " (a key or section given twice)" if "overwrite" in str(exc) else ""
         raise ParameterError(f"{label}: not valid TOML: {exc}{hint}") from None
+    except RecursionError:
+        raise ParameterError(f"{label}: not valid TOML: nested too deeply") from None
     return _Layer(label, data, _line_numbers(text))
 
 

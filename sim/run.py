@@ -12,10 +12,19 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
+from elevib.sim import limits
 from elevib.sim import metrics as _metrics
-from elevib.sim.excitation import DEFAULT_PERIODS, DISTRIBUTIONS, LEADS, rail_inputs
+from elevib.sim.excitation import DEFAULT_PERIODS, DISTRIBUTIONS, LEADS, make_profile, rail_inputs
+from elevib.sim.limits import MAX_SAMPLES, RANGES, LimitError
 from elevib.sim.params import Parameters
-from elevib.sim.solver import Response, periodic_initial_state, sample_input, simulate, time_grid
+from elevib.sim.solver import (
+    STREAM_BLOCK,
+    Response,
+    periodic_initial_state,
+    sample_input,
+    simulate,
+    time_grid,
+)
 from elevib.sim.system import LinearSystem
 
 EXCITATIONS: tuple[str, ...] = tuple(DEFAULT_PERIODS)
@@ -24,8 +33,7 @@ METRICS = ("literal", "iso_max", "a95")
 WEIGHTINGS = ("none", "wd")
 #: The limit of GB/T 10058-2009 on the maximum peak-to-peak horizontal acceleration [m/s^2].
 LIMIT = 0.20
-#: Longest record (samples) a single case may ask for, to keep memory bounded (~ 60 MB a row).
-MAX_SAMPLES = 20_000_000
+__all__ = ["LIMIT", "MAX_SAMPLES", "Settings", "check_budget", "metric", "peak_to_peak", "response"]
 
 
 @dataclass(frozen=True)
@@ -75,13 +83,22 @@ class Settings:
 
     def __post_init__(self) -> None:
         def bad(name, value, allowed):
-            raise ValueError(f"setting {name} = {value!r}: must be {allowed}")
+            raise LimitError(f"setting {name} = {value!r}: must be {allowed}")
 
-        for name in ("duration", "fs"):
+        for name in ("duration", "fs", "height", "skip"):
             v = getattr(self, name)
-            if not (isinstance(v, int | float) and np.isfinite(v) and v > 0):
-                bad(name, v, "a finite number > 0")
-        if self.duration * self.fs + 1 > MAX_SAMPLES:
+            if isinstance(v, bool) or not isinstance(v, int | float | np.floating):
+                bad(name, v, f"a number, {RANGES[name].text()}")
+            RANGES[name].check(float(v), f"setting {name}")
+        n = samples(self.duration, self.fs)
+        if n < 2:
+            bad(
+                "duration * fs",
+                self.duration * self.fs,
+                f">= 1: a record of {self.duration:g} s at {self.fs:g} Hz has one sample "
+                f"(need duration >= {1 / self.fs:g} s or fs >= {1 / self.duration:g} Hz)",
+            )
+        if n > MAX_SAMPLES:
             bad(
                 "duration * fs",
                 self.duration * self.fs,
@@ -95,8 +112,6 @@ class Settings:
             bad("weighting", self.weighting, f"one of {', '.join(WEIGHTINGS)}")
         if self.lead not in LEADS:
             bad("lead", self.lead, f"one of {', '.join(LEADS)}")
-        if not (isinstance(self.height, int | float) and np.isfinite(self.height)):
-            bad("height", self.height, "a finite number of metres")
         if self.period is not None and not (np.isfinite(self.period) and self.period > 0):
             bad("period", self.period, "None or a finite number of metres > 0")
         if not (0 <= self.skip < self.duration):
@@ -112,6 +127,78 @@ class Settings:
         return tuple(f.name for f in fields(Settings))
 
 
+def samples(duration: float, fs: float) -> int:
+    """Number of samples of a record of ``duration`` at ``fs`` (as :func:`time_grid` makes)."""
+    return int(np.floor(duration * fs * (1 + 1e-12))) + 1
+
+
+#: Bytes one knot of the rail inputs costs while the inputs are built (times, two limits of four
+#: channels, and the merge's temporaries).
+KNOT_BYTES = 240
+#: Bytes per sample besides the requested outputs: the time grid and the metric's temporaries.
+SAMPLE_BYTES = 56
+#: Bytes per sample of a record simulated in one piece (short records, sweeps with shared
+#: inputs): the sampled inputs and the modal recurrence.
+WHOLE_RECORD_BYTES = 1000
+
+
+def _knots_per_channel(params: Parameters, excitation: str, settings: Settings, t_end: float):
+    """Knots the rail of one channel has over ``[0, t_end]`` (the smooth rail: the grid)."""
+    prof = make_profile(excitation, 1.0, params.delta_l, settings.period)
+    if getattr(prof, "smooth", False):
+        return samples(t_end, settings.fs)
+    lam = settings.period or DEFAULT_PERIODS[excitation] * params.delta_l
+    per_period = max(len(prof.knots(0.0, lam * (1 - 1e-9))), 1)
+    return per_period * (params.v0 * t_end / lam + 3) + 2
+
+
+def check_budget(
+    params: Parameters, excitation: str, settings: Settings, n_outputs: int = 1
+) -> dict[str, float]:
+    """Refuse, before any work, a case whose samples, knots or memory exceed the budgets.
+
+    The budgets are :data:`elevib.sim.limits.MAX_SAMPLES`, :data:`~elevib.sim.limits.MAX_KNOTS`
+    and :data:`~elevib.sim.limits.MEMORY_BUDGET`; the initial state's period counts (a periodic
+    start at a tiny velocity needs a very long period).  Returns the estimates
+    (``samples``, ``knots``, ``bytes``).
+
+    Raises
+    ------
+    LimitError
+        Naming what the request would need and the budget.
+    """
+    t_input = settings.duration
+    n = samples(settings.duration, settings.fs)
+    if settings.initial_state == "periodic":
+        period = temporal_period(params, excitation, settings)
+        n_period = samples(period, settings.fs)
+        if n_period > MAX_SAMPLES:
+            raise LimitError(
+                f"initial_state = 'periodic': one rail period is {period:.4g} s (v0 = "
+                f"{params.v0:g} m/s), {n_period:.3g} samples at {settings.fs:g} Hz: at most "
+                f"{MAX_SAMPLES:.0e} (raise the velocity or use another initial state)"
+            )
+        t_input = max(t_input, period)
+    knots = 4 * _knots_per_channel(params, excitation, settings, t_input)
+    if knots > limits.MAX_KNOTS:
+        raise LimitError(
+            f"the {excitation} rail over {t_input:g} s at v0 = {params.v0:g} m/s with "
+            f"delta_l = {params.delta_l:g} m has {knots:.3g} knots: at most "
+            f"{limits.MAX_KNOTS:.0e} (shorten the record, or raise delta_l)"
+        )
+    per_sample = 8 * n_outputs + SAMPLE_BYTES
+    if max(n, samples(t_input, settings.fs)) <= STREAM_BLOCK:
+        per_sample += WHOLE_RECORD_BYTES
+    need = n * per_sample + knots * KNOT_BYTES
+    if need > limits.MEMORY_BUDGET:
+        raise LimitError(
+            f"{settings.duration:g} s at {settings.fs:g} Hz ({n:.3g} samples, {n_outputs} "
+            f"output(s), {knots:.3g} rail knots) needs about {need / 2**20:.0f} MiB: at most "
+            f"{limits.MEMORY_BUDGET / 2**20:.0f} MiB (shorten the record or lower fs)"
+        )
+    return {"samples": n, "knots": knots, "bytes": need}
+
+
 def check_case(excitation: str, distribution: str, amplitude: float) -> None:
     """Raise ValueError naming the argument when a case is not one the model knows."""
     if excitation not in EXCITATIONS:
@@ -120,8 +207,7 @@ def check_case(excitation: str, distribution: str, amplitude: float) -> None:
         raise ValueError(
             f"distribution = {distribution!r}: must be one of {', '.join(DISTRIBUTIONS)}"
         )
-    if not (np.isfinite(amplitude) and 0 <= amplitude <= 0.1):
-        raise ValueError(f"amplitude = {amplitude!r} m: must be in [0, 0.1] m")
+    RANGES["amplitude"].check(amplitude, "amplitude")
 
 
 def temporal_period(params: Parameters, excitation: str, settings: Settings) -> float:
@@ -243,24 +329,44 @@ def response(
     settings = settings or Settings()
     check_case(excitation, distribution, amplitude)
     system = system or case_system(params, settings)
+    n_out = len(system.output_index(outputs))
+    if inputs is None:
+        check_budget(params, excitation, settings, n_out)
     for msg in resolution_check(system, settings.fs):
         warnings.warn(msg, ResolutionWarning, stacklevel=2)
-    u, sampled = inputs or case_inputs(params, excitation, distribution, amplitude, settings)
-    x0 = initial_state(system, u, params, excitation, settings)
     t = time_grid(settings.duration, settings.fs)
-    return simulate(
-        system, sampled, t, x0=x0, outputs=outputs, final_state=final_state, engine=engine
-    )
+    if inputs is None:
+        u = case_rails(params, excitation, distribution, amplitude, settings)
+        # A long record is streamed by the solver from the knots; a short one is sampled here.
+        sampled = sample_input(u, t) if t.size <= STREAM_BLOCK else u
+    else:
+        u, sampled = inputs
+    x0 = initial_state(system, u, params, excitation, settings)
+    r = simulate(system, sampled, t, x0=x0, outputs=outputs, final_state=final_state, engine=engine)
+    if not np.all(np.isfinite(r.y)):
+        raise ValueError(
+            "the response is not finite: the parameters make the model numerically singular "
+            "(check the ratios of the masses, stiffnesses and damping)"
+        )
+    return r
 
 
 def case_inputs(
     params: Parameters, excitation: str, distribution: str, amplitude: float, settings: Settings
 ) -> tuple:
     """The rail inputs of a case and their resolution on the record's time grid."""
+    u = case_rails(params, excitation, distribution, amplitude, settings)
+    return u, sample_input(u, time_grid(settings.duration, settings.fs))
+
+
+def case_rails(
+    params: Parameters, excitation: str, distribution: str, amplitude: float, settings: Settings
+):
+    """The rail inputs of a case (a :class:`~elevib.sim.excitation.PiecewiseLinear`)."""
     t_input = settings.duration
     if settings.initial_state == "periodic":
         t_input = max(t_input, temporal_period(params, excitation, settings))
-    u = rail_inputs(
+    return rail_inputs(
         excitation,
         distribution,
         amplitude,
@@ -270,12 +376,18 @@ def case_inputs(
         period=settings.period,
         lead=settings.lead,
     )
-    return u, sample_input(u, time_grid(settings.duration, settings.fs))
 
 
 def metric(signal: np.ndarray, settings: Settings) -> float:
-    """The metric chosen by ``settings`` of one acceleration record [m/s^2]."""
+    """The metric chosen by ``settings`` of one acceleration record [m/s^2].
+
+    A record that is exactly zero (no excitation: ``H = 0``, from rest) has every metric 0.  The
+    ISO metrics of a record with fewer than three zero crossings are undefined: a
+    :class:`ValueError` says so and names the remedy.
+    """
     a = np.asarray(signal, dtype=float)
+    if a.size and not np.any(a):
+        return 0.0  # exact: a record of zeros has no peaks, so no peak-to-peak value
     if settings.weighting == "wd":
         # Weight the whole record first, so the filter's own start-up is not inside the window.
         a = _metrics.apply_wd(a, settings.fs)
@@ -283,9 +395,19 @@ def metric(signal: np.ndarray, settings: Settings) -> float:
         a = a[int(round(settings.skip * settings.fs)) :]
     if settings.metric == "literal":
         return _metrics.peak_to_peak_literal(a)
-    if settings.metric == "iso_max":
-        return _metrics.max_peak_to_peak(a)
-    return _metrics.a95(a)
+    try:
+        if settings.metric == "iso_max":
+            return _metrics.max_peak_to_peak(a)
+        return _metrics.a95(a)
+    except ValueError:
+        crossings = int(np.count_nonzero(np.diff(np.sign(a[a != 0])) != 0))
+        if crossings >= 2:
+            raise
+        raise ValueError(
+            f"metric {settings.metric}: the record ({settings.duration:g} s) has {crossings} zero "
+            "crossing(s), too few for an ISO 18738 peak-to-peak value: use a longer duration "
+            "or the literal metric"
+        ) from None
 
 
 def peak_to_peak(

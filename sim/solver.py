@@ -42,6 +42,10 @@ from elevib.sim.system import LinearSystem
 #: Condition number of the eigenvector matrix above which the modal method is not used.
 MAX_MODAL_CONDITION = 1e8
 
+#: Records longer than this many samples, given as knots (not pre-sampled), are simulated block
+#: by block (:func:`_simulate_streamed`), so that memory per sample is the requested outputs.
+STREAM_BLOCK = 1 << 15
+
 #: Engines that run the modal recurrences (both exact, the same arithmetic up to rounding):
 #: ``"lapack"`` solves them as one banded triangular system (``?tbtrs``, no extra import);
 #: ``"lfilter"`` runs ``scipy.signal.lfilter`` per mode (about 1.8x faster per sample, but
@@ -162,6 +166,20 @@ class SampledInput:
         )
 
 
+def _step(t: np.ndarray) -> float:
+    """The step of a uniform grid, from its ends (``t[1] - t[0]`` loses digits far from 0)."""
+    return float((t[-1] - t[0]) / (t.size - 1))
+
+
+def grid_tolerance(t: np.ndarray, h: float) -> float:
+    """How far from ``t[0] + k h`` a sample or knot may lie and still count as on the grid.
+
+    ``1e-9`` of a step, plus the rounding of a time as large as the record's end (a few ulps of
+    ``max |t|``): sample times ``k / fs`` of a long record differ from exact multiples by that.
+    """
+    return 1e-9 * h + 8.0 * np.finfo(float).eps * max(abs(float(t[0])), abs(float(t[-1])))
+
+
 def time_grid(t_end: float, fs: float, t_start: float = 0.0) -> np.ndarray:
     """Uniform sample times ``t_start + k / fs`` that lie in ``[t_start, t_end]``."""
     if not (np.isfinite(fs) and fs > 0):
@@ -172,11 +190,11 @@ def time_grid(t_end: float, fs: float, t_start: float = 0.0) -> np.ndarray:
     return t_start + np.arange(n) / fs
 
 
-def sample_input(u: PiecewiseLinearLike, t: np.ndarray) -> SampledInput:
-    """Resolve a piecewise-linear input on the uniform grid ``t``.
+def sample_input(u: PiecewiseLinearLike, t: np.ndarray, h: float | None = None) -> SampledInput:
+    """Resolve a piecewise-linear input on the uniform grid ``t`` (step ``h``, default from ``t``).
 
-    Knots closer to a sample than ``1e-9`` of a step are taken as on that sample; the others cut
-    their interval into sub-intervals (see :class:`SampledInput`).
+    Knots closer to a sample than :func:`grid_tolerance` are taken as on that sample; the others
+    cut their interval into sub-intervals (see :class:`SampledInput`).
     """
     T = np.asarray(u.t, dtype=float)
     L = np.asarray(u.left, dtype=float)
@@ -187,8 +205,8 @@ def sample_input(u: PiecewiseLinearLike, t: np.ndarray) -> SampledInput:
         )
     if np.any(np.diff(T) <= 0):
         raise ValueError("input knot times must be strictly increasing")
-    h = t[1] - t[0]
-    tol = 1e-9 * h
+    h = _step(t) if h is None else h
+    tol = grid_tolerance(t, h)
     if t[0] < T[0] - tol or t[-1] > T[-1] + tol:
         raise ValueError(
             f"the record [{t[0]}, {t[-1]}] s is not inside the input's knots [{T[0]}, {T[-1]}] s"
@@ -204,7 +222,8 @@ def sample_input(u: PiecewiseLinearLike, t: np.ndarray) -> SampledInput:
     minus = plus.copy()
 
     g = np.rint((T - t[0]) / h).astype(np.int64)
-    on_grid = (np.abs(T - (t[0] + g * h)) <= tol) & (g >= 0) & (g < t.size)
+    inside = (g >= 0) & (g < t.size)
+    on_grid = inside & (np.abs(T - t[np.clip(g, 0, t.size - 1)]) <= tol)
     kk = np.flatnonzero(on_grid)
     plus[:, g[kk]] = R[:, kk]
     minus[:, g[kk]] = L[:, kk]
@@ -303,6 +322,87 @@ def _interior_corrections(
     return ks, exact - plain
 
 
+def _visible_modes(
+    system: LinearSystem, rows: np.ndarray, want_final: bool
+) -> tuple[np.ndarray, np.ndarray]:
+    """``C V`` (weighted) of the modes to integrate and their indices.
+
+    Modes the requested outputs cannot see (|C V| at rounding level: e.g. the antiphase roller
+    modes, which leave the cabin exactly at rest) are not integrated unless the final state is
+    asked for.
+    """
+    mf = system.modal
+    Cm = (system.C[rows] @ mf.V) * mf.weight[None, :]
+    keep = np.arange(mf.lam.size)
+    if not want_final:
+        mag = np.max(np.abs(Cm), axis=0)
+        keep = np.flatnonzero(mag > 1e-12 * np.max(mag))
+    return Cm[:, keep], keep
+
+
+@dataclass(frozen=True)
+class _Knots:
+    t: np.ndarray
+    left: np.ndarray
+    right: np.ndarray
+
+
+def _simulate_streamed(
+    system: LinearSystem,
+    u: PiecewiseLinearLike,
+    t: np.ndarray,
+    h: float,
+    x0: np.ndarray,
+    rows: np.ndarray,
+    want_final: bool,
+    engine: str,
+    block: int | None = None,
+) -> tuple[np.ndarray, np.ndarray | None]:
+    """The modal method block by block: memory per sample is the requested outputs only.
+
+    Block ``[i0, i1]`` resolves only the knots near it, runs the complex first-order recurrence
+    of each mode from the modal state at ``t[i0]`` (the last sample of the block before) and
+    writes the outputs of its samples; the state at ``t[i1]`` starts the next block.  Exactly the
+    arithmetic of the whole-record method, cut at sample boundaries.
+    """
+    block = block or STREAM_BLOCK
+    mf = system.modal
+    Cm, keep = _visible_modes(system, rows, want_final)
+    lam = mf.lam[keep]
+    a, alpha, beta = _foh_weights(lam, h)
+    Gm = mf.W[keep] @ system.B
+    Ga, Gb = Gm * alpha[:, None], Gm * beta[:, None]
+    Dr, Er = system.D[rows], system.E[rows]
+    T = np.asarray(u.t, dtype=float)
+    L = np.asarray(u.left, dtype=float)
+    R = np.asarray(u.right, dtype=float)
+    N = t.size
+    y = np.empty((len(rows), N))
+    eta = mf.W[keep] @ x0
+    i0 = 0
+    while True:
+        i1 = min(i0 + block, N - 1)
+        tb = t[i0 : i1 + 1]
+        lo = max(int(np.searchsorted(T, tb[0], side="right")) - 3, 0)
+        hi = min(int(np.searchsorted(T, tb[-1], side="left")) + 3, T.size)
+        s = sample_input(_Knots(T[lo:hi], L[:, lo:hi], R[:, lo:hi]), tb, h)
+        corr_k, corr = _interior_corrections(tb, s, lam, Gm, alpha, beta)
+        drive = np.empty((lam.size, tb.size), dtype=complex)
+        drive[:, 0] = eta
+        drive[:, 1:] = _cmatmul(Ga, s.plus[:, :-1]) + _cmatmul(Gb, s.minus[:, 1:])
+        drive[:, corr_k + 1] += corr
+        etab = _recurrence([-a], drive, engine)
+        y[:, i0 : i1 + 1] = (
+            (Cm.real @ etab.real) - (Cm.imag @ etab.imag) + Dr @ s.plus + Er @ s.slope
+        )
+        eta = etab[:, -1]
+        if i1 == N - 1:
+            break
+        i0 = i1
+    x_last = ((mf.V[:, keep] * mf.weight[None, keep]) @ eta).real if want_final else None
+    return y, x_last
+
+
 def _simulate_modal(
     system: LinearSystem,
     t: np.ndarray,
@@ -313,15 +413,8 @@ def _simulate_modal(
     engine: str,
 ) -> tuple[np.ndarray, np.ndarray | None]:
     mf = system.modal
-    h = t[1] - t[0]
-    Cm = (system.C[rows] @ mf.V) * mf.weight[None, :]
-    keep = np.arange(mf.lam.size)
-    if not want_final:
-        # Modes the requested outputs cannot see (|C V| at rounding level: e.g. the antiphase
-        # roller modes, which leave the cabin exactly at rest) are not integrated.
-        mag = np.max(np.abs(Cm), axis=0)
-        keep = np.flatnonzero(mag > 1e-12 * np.max(mag))
-        Cm = Cm[:, keep]
+    h = _step(t)
+    Cm, keep = _visible_modes(system, rows, want_final)
     lam = mf.lam[keep]
     a, alpha, beta = _foh_weights(lam, h)
     Gm = mf.W[keep] @ system.B
@@ -455,8 +548,10 @@ def simulate(
     t = np.asarray(t, dtype=float)
     if t.ndim != 1 or t.size < 2:
         raise ValueError("t must be a 1-D grid of at least two samples")
-    steps = np.diff(t)
-    if np.ptp(steps) > 1e-9 * steps[0] or steps[0] <= 0:
+    h = _step(t)
+    if not h > 0:
+        raise ValueError("t must be uniformly spaced and increasing (use time_grid)")
+    if np.max(np.abs(t - (t[0] + h * np.arange(t.size)))) > grid_tolerance(t, h):
         raise ValueError("t must be uniformly spaced and increasing (use time_grid)")
     if method not in ("modal", "expm"):
         raise ValueError(f"method must be 'modal' or 'expm', got {method!r}")
@@ -466,14 +561,19 @@ def simulate(
     x0 = np.zeros(system.n_states) if x0 is None else np.asarray(x0, dtype=float)
     if x0.shape != (system.n_states,):
         raise ValueError(f"x0 must have shape ({system.n_states},), got {x0.shape}")
-    s = u if isinstance(u, SampledInput) else sample_input(u, t)
+    modal = method == "modal" and system.modal.condition <= MAX_MODAL_CONDITION
+    if modal and not isinstance(u, SampledInput) and t.size > STREAM_BLOCK:
+        y, x_last = _simulate_streamed(system, u, t, h, x0, rows, final_state, engine)
+        names = tuple(system.output_names[i] for i in rows)
+        return Response(t=t, y=y, names=names, final_state=x_last)
+    s = u if isinstance(u, SampledInput) else sample_input(u, t, h)
     if s.plus.shape[1] != t.size:
         raise ValueError(f"the sampled input has {s.plus.shape[1]} samples; t has {t.size}")
     if s.plus.shape[0] != system.n_inputs:
         raise ValueError(
             f"input has {s.plus.shape[0]} channels; the system takes {system.n_inputs}"
         )
-    if method == "modal" and system.modal.condition <= MAX_MODAL_CONDITION:
+    if modal:
         y, x_last = _simulate_modal(system, t, s, x0, rows, want_final=final_state, engine=engine)
     else:
         y, x_last = _simulate_expm(system, t, s, x0, rows)

@@ -14,7 +14,15 @@ import numpy as np
 
 from elevib.sim.excitation import PiecewiseLinear
 from elevib.sim.params import Parameters
-from elevib.sim.run import Settings, case_inputs, case_system, check_case, metric, response
+from elevib.sim.run import (
+    Settings,
+    case_inputs,
+    case_system,
+    check_budget,
+    check_case,
+    metric,
+    response,
+)
 
 #: Sweeps of at least this many points import ``scipy.signal`` for its faster ``lfilter``.
 LFILTER_POINTS = 750
@@ -34,37 +42,51 @@ class Variable:
         Factor from that unit to SI.
     doc : str
         What changes, and how.
+    quantity : str
+        The row of :data:`elevib.sim.limits.RANGES` its values are checked against.
     """
 
     name: str
     unit: str
     scale: float
     doc: str
+    quantity: str = "positive"
 
 
 VARIABLES: dict[str, Variable] = {
-    "amplitude": Variable("amplitude", "mm", 1e-3, "excitation amplitude H (Fig. 10)"),
+    "amplitude": Variable(
+        "amplitude", "mm", 1e-3, "excitation amplitude H (Fig. 10)", quantity="amplitude"
+    ),
     "velocity": Variable(
         "velocity",
         "m/s",
         1.0,
         "running velocity v0; the rail's spatial period is fixed, so the "
         "excitation frequency is v0 / period (Fig. 11)",
+        quantity="velocity",
     ),
     "load": Variable(
-        "load", "kg", 1.0, "passenger load; m0 = cabin and frame + load + 4 m_b (Fig. 12)"
+        "load",
+        "kg",
+        1.0,
+        "passenger load; m0 = cabin and frame + load + 4 m_b (Fig. 12)",
+        quantity="load",
     ),
     "spacing": Variable(
         "spacing",
         "m",
         1.0,
         "shoe spacing L = l1 + l2 with the centroid fixed, see Parameters.with_spacing (Fig. 13)",
+        quantity="distance",
     ),
-    "k2": Variable("k2", "N/mm", 1e3, "guide-shoe spring stiffness k2 (Fig. 14)"),
+    "k2": Variable(
+        "k2", "N/mm", 1e3, "guide-shoe spring stiffness k2 (Fig. 14)", quantity="stiffness"
+    ),
 }
 
 
-def _apply(params: Parameters, variable: str, value_si: float) -> Parameters:
+def apply_variable(params: Parameters, variable: str, value_si: float) -> Parameters:
+    """``params`` with ``variable`` set to ``value_si`` (SI; not for the amplitude)."""
     if variable == "velocity":
         return params.replace(v0=value_si)
     if variable == "load":
@@ -132,6 +154,7 @@ def sweep(
         n = len(values) if hasattr(values, "__len__") else 0
         engine = "lfilter" if ("scipy.signal" in sys.modules or n >= LFILTER_POINTS) else "lapack"
     scale = VARIABLES[variable].scale
+    check_budget(params, excitation, settings)
     system = case_system(params, settings) if variable == "amplitude" else None
     # Rails that the variable does not change are built once (k2 and load change only the
     # system; an amplitude scales the unit-amplitude rails exactly).
@@ -153,7 +176,7 @@ def sweep(
                 fixed[1].scaled(amp),
             )
         else:
-            p, amp = _apply(params, variable, v * scale), amplitude
+            p, amp = apply_variable(params, variable, v * scale), amplitude
             sys_ = case_system(p, settings)
         r = response(
             p,

@@ -38,9 +38,9 @@ PARAM_CASES = [
     ("[shoe]\nk2 = true\n", ["bad.toml", "shoe.k2"]),
     ("[shoe]\nk2 = nan\n", ["bad.toml", "shoe.k2"]),
     ("[shoe]\nk2 = inf\n", ["bad.toml", "shoe.k2"]),
-    ("[shoe]\nm1 = 0.0\n", ["bad.toml:2", "shoe.m1", "> 0"]),
-    ("[shoe]\nk2 = -3.0\n", ["bad.toml:2", "shoe.k2", "> 0"]),
-    ("[shoe]\nc2 = -1.0\n", ["bad.toml:2", "shoe.c2", ">= 0"]),
+    ("[shoe]\nm1 = 0.0\n", ["bad.toml:2", "shoe.m1", "must be in "]),
+    ("[shoe]\nk2 = -3.0\n", ["bad.toml:2", "shoe.k2", "must be in "]),
+    ("[shoe]\nc2 = -1.0\n", ["bad.toml:2", "shoe.c2", "must be in ["]),
     ("[cabin]\nJ = 0.0\n", ["bad.toml:2", "cabin.J"]),
     ("[cabin]\nl1 = 0.0\n", ["bad.toml:2", "cabin.l1"]),
     ("[cabin]\nl2 = -1.5\n", ["bad.toml:2", "cabin.l2"]),
@@ -48,7 +48,7 @@ PARAM_CASES = [
     ("[roller]\nnu = 0.6\n", ["bad.toml:2", "roller.nu"]),
     ("[roller]\nstrain_limit = 1.5\n", ["bad.toml:2", "roller.strain_limit"]),
     ("[cabin]\nm_a = 900.0\n", ["bad.toml", "cabin.load_in_m_a", "cabin.m_a"]),
-    ("[run]\nv0 = 0.0\n", ["bad.toml:2", "run.v0", "> 0"]),
+    ("[run]\nv0 = 0.0\n", ["bad.toml:2", "run.v0", "must be in "]),
     ("[run]\ndelta_l = -2.5\n", ["bad.toml:2", "run.delta_l"]),
 ]
 

@@ -108,18 +108,18 @@ def test_dict_applies_after_file(tmp_path):
 
 BAD = [
     # (file text, substrings the message must contain)
-    ("[shoe]\nk2 = -3\n", ["bad.toml:2", "shoe.k2 = -3 N/mm", "must be > 0"]),
-    ("[shoe]\nk1 = 0\n", ["bad.toml:2", "shoe.k1", "must be > 0"]),
-    ("[shoe]\nm1 = -2\n", ["shoe.m1", "must be > 0"]),
-    ("[shoe]\nc2 = -1\n", ["shoe.c2", "must be >= 0"]),
-    ("[shoe]\nc1 = -0.5\n", ["shoe.c1", "must be >= 0"]),
-    ("[cabin]\nJ = 0\n", ["cabin.J", "must be > 0"]),
-    ("[cabin]\nm_a = -2300\n", ["cabin.m_a", "must be > 0"]),
-    ("[cabin]\n\nl1 = 0.0\n", ["bad.toml:3", "cabin.l1", "must be > 0"]),
-    ("[cabin]\nl2 = -1.5\n", ["cabin.l2", "must be > 0"]),
-    ("[run]\nv0 = 0\n", ["run.v0", "m/s", "must be > 0"]),
-    ("[run]\ndelta_l = -2.5\n", ["run.delta_l", "must be > 0"]),
-    ("[run]\namplitude = -1\n", ["run.amplitude", "mm", "must be >= 0"]),
+    ("[shoe]\nk2 = -3\n", ["bad.toml:2", "shoe.k2 = -3 N/mm", "must be in "]),
+    ("[shoe]\nk1 = 0\n", ["bad.toml:2", "shoe.k1", "must be in "]),
+    ("[shoe]\nm1 = -2\n", ["shoe.m1", "must be in "]),
+    ("[shoe]\nc2 = -1\n", ["shoe.c2", "must be in ["]),
+    ("[shoe]\nc1 = -0.5\n", ["shoe.c1", "must be in ["]),
+    ("[cabin]\nJ = 0\n", ["cabin.J", "must be in "]),
+    ("[cabin]\nm_a = -2300\n", ["cabin.m_a", "must be in "]),
+    ("[cabin]\n\nl1 = 0.0\n", ["bad.toml:3", "cabin.l1", "must be in "]),
+    ("[cabin]\nl2 = -1.5\n", ["cabin.l2", "must be in "]),
+    ("[run]\nv0 = 0\n", ["run.v0", "m/s", "must be in "]),
+    ("[run]\ndelta_l = -2.5\n", ["run.delta_l", "must be in "]),
+    ("[run]\namplitude = -1\n", ["run.amplitude", "mm", "must be in ["]),
     ("[shoe]\nk2 = true\n", ["shoe.k2 = true", "must be a number in N/mm"]),
     ('[shoe]\nk2 = "150"\n', ["shoe.k2 = '150'", "must be a number"]),
     ("[shoe]\nk2 = nan\n", ["shoe.k2", "must be finite"]),
@@ -130,8 +130,8 @@ BAD = [
     ("[rail]\nnu = -1\n", ["rail.nu", "must be in (-1, 0.5)"]),
     ("[roller]\nstrain_limit = 1.0\n", ["roller.strain_limit", "must be in (0, 1)"]),
     ("[roller]\nstrain_limit = 0\n", ["roller.strain_limit", "must be in (0, 1)"]),
-    ("[rail]\nIx = 0\n", ["rail.Ix", "mm^4", "must be > 0"]),
-    ("[rail]\nE = -206\n", ["rail.E", "GPa", "must be > 0"]),
+    ("[rail]\nIx = 0\n", ["rail.Ix", "mm^4", "must be in "]),
+    ("[rail]\nE = -206\n", ["rail.E", "GPa", "must be in "]),
     ("[cabin]\nload_in_m_a = 2500\n", ["cabin.load_in_m_a", "cabin.m_a"]),
     ("[cabin]\nload_in_m_a = 2100\nm_a = 3000\n", ["cabin.load_in_m_a", "cabin.rated_load"]),
     ("[shoe]\nk3 = 1\n", ["bad.toml:2", "unknown key shoe.k3", "m1, k1, k2, c1, c2"]),
@@ -160,7 +160,7 @@ def test_errors_are_value_errors():
 def test_missing_unreadable_and_invalid_files(tmp_path):
     with pytest.raises(ParameterError, match="nope.toml: parameter file not found"):
         load_parameters(tmp_path / "nope.toml")
-    with pytest.raises(ParameterError, match="cannot read parameter file"):
+    with pytest.raises(ParameterError, match="parameter file is a folder"):
         load_parameters(tmp_path)  # a directory
     f = tmp_path / "broken.toml"
     f.write_text("[shoe\nk2 = 1\n")
@@ -169,7 +169,9 @@ def test_missing_unreadable_and_invalid_files(tmp_path):
 
 
 def test_bad_override_names_source():
-    with pytest.raises(ParameterError, match=r"^overrides: shoe.k2 = -3 N/mm: must be > 0$"):
+    with pytest.raises(
+        ParameterError, match=r"^overrides: shoe.k2 = -3 N/mm: must be in \[0.001, 1e\+09\] N/mm$"
+    ):
         load_parameters(overrides={"shoe.k2": -3})
     with pytest.raises(ParameterError, match="overrides: must be a dict"):
         load_parameters(overrides=[("shoe.k2", 1)])
@@ -178,7 +180,9 @@ def test_bad_override_names_source():
 def test_replace_validates(p):
     assert p.replace(k2=8e4).k2 == 8e4  # exact: replace stores the value it is given
     assert p.replace(k2=8e4) is not p and p.k2 == pytest.approx(1.5e5, rel=1e-12)
-    with pytest.raises(ParameterError, match=r"Parameters.k2: shoe.k2 = -1 N/m: must be > 0"):
+    with pytest.raises(
+        ParameterError, match=r"Parameters.k2: shoe.k2 = -1 N/m: must be in \[1, 1e\+12\] N/m"
+    ):
         p.replace(k2=-1.0)
     with pytest.raises(ParameterError, match="must be a number"):
         p.replace(c2=True)

@@ -1,0 +1,241 @@
+"""One table of the ranges every user-facing input is checked against, and the resource budgets.
+
+Every entry point (the ``elevib`` options, the parameter file, sweeps, :class:`Settings`,
+``make report PARAMS=...``) checks its numbers against :data:`RANGES` (a quantity has one range,
+wherever it is given) and its requests against the budgets below, **before any work**, and says
+what is wrong in one line that names the input, its value with unit and the allowed range::
+
+    --velocity = 50 m/s: must be in (0, 20]
+    my.toml:3: shoe.k2 = -3 N/mm: must be in [0.001, 1e+09]
+
+Why a module of its own rather than more rows of :data:`elevib.sim.params.SPECS`: the spec table
+maps file keys onto :class:`~elevib.sim.params.Parameters` fields (layout, units, documentation),
+while most options (record length, sampling rate, output height, sweep step) are not parameters,
+and a quantity such as the running velocity is given in three places (``[run] v0``,
+``--velocity``, ``sweep velocity``).  Each of them names a row here, so a new option or key is one
+row (or one reference to a row), and the three can never disagree.
+
+Ranges are stated in SI; an input given in another unit (N/mm, mm) is converted before the check
+and the message shows the range in the input's unit.
+
+Examples
+--------
+>>> RANGES["velocity"].check(4.0, "--velocity")
+4.0
+>>> RANGES["velocity"].check(50.0, "--velocity")
+Traceback (most recent call last):
+...
+elevib.sim.limits.LimitError: --velocity = 50 m/s: must be in (0, 20]
+>>> RANGES["amplitude"].text(scale=1e-3, unit="mm")
+'in [0, 100] mm'
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import stat
+from dataclasses import dataclass
+from pathlib import Path
+
+__all__ = [
+    "INPUT_FILE_BYTES",
+    "MAX_KNOTS",
+    "MAX_SAMPLES",
+    "MEMORY_BUDGET",
+    "LimitError",
+    "check_output_path",
+    "RANGES",
+    "Range",
+    "read_input_file",
+]
+
+
+class LimitError(ValueError):
+    """An input is out of its range or a request exceeds a budget (one line, exit status 2)."""
+
+
+@dataclass(frozen=True)
+class Range:
+    """The allowed values of one quantity, in SI.
+
+    Attributes
+    ----------
+    unit : str
+        SI unit of ``low`` and ``high`` (``""`` for a dimensionless quantity).
+    low, high : float
+        Bounds (``high`` may be ``inf``).
+    low_open, high_open : bool
+        Whether the bound itself is excluded.
+    doc : str
+        Why the range is what it is.
+    """
+
+    unit: str
+    low: float
+    high: float
+    low_open: bool = False
+    high_open: bool = False
+    doc: str = ""
+
+    def admits(self, value_si: float) -> bool:
+        """Whether a finite ``value_si`` lies in the range."""
+        if not math.isfinite(value_si):
+            return False
+        above = value_si > self.low if self.low_open else value_si >= self.low
+        below = value_si < self.high if self.high_open else value_si <= self.high
+        return above and below
+
+    def text(self, scale: float = 1.0, unit: str | None = None) -> str:
+        """The range in words in the unit where ``SI = value * scale``, e.g. ``in (0, 20] m/s``."""
+        unit = self.unit if unit is None else unit
+        tail = f" {unit}" if unit else ""
+        lo = self.low / scale
+        if math.isinf(self.high):
+            return f"{'>' if self.low_open else '>='} {lo:g}{tail}"
+        left = "(" if self.low_open else "["
+        right = ")" if self.high_open else "]"
+        return f"in {left}{lo:g}, {self.high / scale:g}{right}{tail}"
+
+    def check(self, value, name: str, scale: float = 1.0, unit: str | None = None) -> float:
+        """Return ``float(value)`` (in the input's unit) or raise a one-line :class:`LimitError`.
+
+        ``value`` is in the input's unit, ``value * scale`` in SI; ``name`` names the input (an
+        option, ``file:line: section.key``).  Booleans, strings, NaN, infinities and numbers too
+        large for a float are refused with the range.
+        """
+        unit = self.unit if unit is None else unit
+        shown = _shown(value)
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            kind = f"a number in {unit}" if unit else "a number"
+            raise LimitError(f"{name} = {shown}: must be {kind}, {self.text(scale, unit)}")
+        try:
+            x = float(value)
+        except OverflowError:
+            raise LimitError(
+                f"{name} = {shown}: too large for a float; must be {self.text(scale, unit)}"
+            ) from None
+        with_unit = f"{x:g} {unit}" if unit else f"{x:g}"
+        if not math.isfinite(x):
+            raise LimitError(f"{name} = {with_unit}: must be finite, {self.text(scale, unit)}")
+        if not self.admits(x * scale):
+            raise LimitError(f"{name} = {with_unit}: must be {self.text(scale, unit)}")
+        return x
+
+
+def _shown(value) -> str:
+    if isinstance(value, str):
+        return repr(value)
+    if isinstance(value, bool):
+        return str(value).lower()
+    text = str(value)
+    return text if len(text) <= 24 else f"{text[:12]}...({len(text)} digits)"
+
+
+_INF = math.inf
+
+#: The range of every quantity a user can give, by quantity (SI).  The physical bounds of the
+#: model's parameters are generous (several decades around Table 1) but keep the matrices finite
+#: and well scaled; the record and the rail are bounded further by the budgets below.
+# fmt: off
+RANGES: dict[str, Range] = {
+    # parameters of the model (sim/params.py SPECS name these rows)
+    "mass": Range("kg", 1e-3, 1e7, doc="a gram to 10,000 t"),
+    "inertia": Range("kg*m^2", 1e-3, 1e9),
+    "distance": Range("m", 1e-3, 1e3, doc="a millimetre to a kilometre"),
+    "load": Range("kg", 0.0, 1e6),
+    "stiffness": Range("N/m", 1.0, 1e12, doc="0.001 to 1e9 N/mm"),
+    "damping": Range("N*s/m", 0.0, 1e9),
+    "velocity": Range("m/s", 0.0, 20.0, low_open=True,
+                      doc="the fastest elevators run at about 20 m/s"),
+    "spacing": Range("m", 1e-3, 1e3, doc="bracket spacing of the rail"),
+    "amplitude": Range("m", 0.0, 0.1, doc="rail errors are millimetres; 0.1 m is a wrecked rail"),
+    "modulus": Range("Pa", 1e3, 1e13, doc="elastic moduli: soft rubber to diamond, widely"),
+    "area_moment": Range("m^4", 1e-14, 1.0, doc="second moments of area of a rail"),
+    "poisson": Range("", -1.0, 0.5, low_open=True, high_open=True),
+    "fraction": Range("", 0.0, 1.0, low_open=True, high_open=True),
+    # options of a run
+    "duration": Range("s", 0.0, 3600.0, low_open=True),
+    "fs": Range("Hz", 0.0, 1e6, low_open=True),
+    "height": Range("m", -100.0, 100.0, doc="then checked to lie between the shoes"),
+    "sweep_step": Range("", 0.0, 1e9, low_open=True),
+    "skip": Range("s", 0.0, 3600.0),
+}
+# fmt: on
+
+#: Longest record (samples) of one case, the initial-state period included.
+MAX_SAMPLES = 20_000_000
+#: Most knots (switching instants of the four rail inputs) one case may build.
+MAX_KNOTS = 5_000_000
+#: Memory [bytes] a request may need (estimated before any work from samples, outputs, knots).
+MEMORY_BUDGET = 1 << 30
+#: Largest input file (parameter file, recording, rail file) read [bytes].
+INPUT_FILE_BYTES = 1 << 20
+
+
+def read_input_file(path: str | os.PathLike[str], what: str, limit: int = INPUT_FILE_BYTES) -> str:
+    """Read a small UTF-8 text input (a BOM is allowed) safely.
+
+    Refuses anything that is not a regular file (a folder, a FIFO, a device such as
+    ``/dev/zero``: these would hang or never end) and any file larger than ``limit`` bytes,
+    before reading it.
+
+    Raises
+    ------
+    LimitError
+        Naming the file and what is wrong with it; ``FileNotFoundError`` is reported as
+        ``"<file>: <what> not found"``.
+    """
+    label = str(path)
+    try:
+        st = os.stat(path)
+    except FileNotFoundError:
+        raise LimitError(f"{label}: {what} not found") from None
+    except OSError as exc:
+        raise LimitError(f"{label}: cannot read {what}: {exc.strerror}") from None
+    if not stat.S_ISREG(st.st_mode):
+        kind = "a folder" if stat.S_ISDIR(st.st_mode) else "not a regular file"
+        raise LimitError(f"{label}: {what} is {kind}")
+    if st.st_size > limit:
+        raise LimitError(f"{label}: {what} has {st.st_size} bytes: at most {limit} are read")
+    try:
+        # O_NONBLOCK: should the path be swapped for a FIFO after the check, open does not hang.
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        with os.fdopen(fd, "rb") as fh:
+            if not stat.S_ISREG(os.fstat(fh.fileno()).st_mode):
+                raise LimitError(f"{label}: {what} is not a regular file")
+            data = fh.read(limit + 1)
+    except OSError as exc:
+        raise LimitError(f"{label}: cannot read {what}: {exc.strerror}") from None
+    if len(data) > limit:
+        raise LimitError(f"{label}: {what} has more than {limit} bytes: at most {limit} are read")
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise LimitError(f"{label}: {what} is not UTF-8 text (byte {exc.start})") from None
+
+
+def check_output_path(path: str | os.PathLike[str], name: str = "--out") -> Path:
+    """Refuse an output path that exists and is not a regular file (symlink, FIFO, device...).
+
+    Returns the path; the folder it goes in must exist and be writable.
+    """
+    p = Path(path)
+    try:
+        st = os.lstat(p)
+    except FileNotFoundError:
+        st = None
+    except OSError as exc:
+        raise LimitError(f"{name} {p}: {exc.strerror}") from None
+    if st is not None:
+        if stat.S_ISDIR(st.st_mode):
+            raise LimitError(f"{name} {p}: is a folder, not a file")
+        if not stat.S_ISREG(st.st_mode):
+            kind = "a symbolic link" if stat.S_ISLNK(st.st_mode) else "not a regular file"
+            raise LimitError(f"{name} {p}: exists and is {kind}; refusing to replace it")
+    parent = p.absolute().parent
+    if not parent.is_dir():
+        raise LimitError(f"{name} {p}: folder {parent} does not exist")
+    if not os.access(parent, os.W_OK):
+        raise LimitError(f"{name} {p}: folder {parent} is not writable")
+    return p
