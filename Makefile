@@ -1,7 +1,7 @@
 # elevib: every output is a file target with its real prerequisites; `make help` lists the targets.
 #
 #   make report                          Table 1 elevator  -> build/report/
-#   make report PARAMS=my_elevator.toml  your elevator     -> build/report-my_elevator/
+#   make report PARAMS=my_elevator.toml  your elevator     -> build/report-my_elevator-<hash>/
 #
 .DEFAULT_GOAL := help
 SHELL := /bin/bash
@@ -14,15 +14,27 @@ PY     := $(BIN)/python
 STAMP  := $(VENV)/.installed-stamp
 
 # ---- which elevator --------------------------------------------------------------------------
+# A parameter file gets a folder of its own, keyed by its name and a short hash of its resolved
+# path and its contents: two different files (or one file edited) never share a folder, so make's
+# timestamps can never serve another file's report.  Paths with spaces work (everything that
+# names the file is quoted; the folder name keeps only [A-Za-z0-9._-]).
 PARAMS ?=
 ifeq ($(strip $(PARAMS)),)
   OUT        := build/report
   PARAMS_ARG :=
-  PARAMS_DEP :=
 else
-  OUT        := build/report-$(basename $(notdir $(PARAMS)))
-  PARAMS_ARG := --params $(abspath $(PARAMS))
-  PARAMS_DEP := $(PARAMS)
+  PARAMS_Q   := '$(subst ','\'',$(PARAMS))'
+  PARAMS_KEY := $(shell $(PYTHON) -c 'import hashlib, os, re, stat, sys; \
+    p = os.path.realpath(sys.argv[1]); stat.S_ISREG(os.stat(p).st_mode) or sys.exit(1); \
+    h = hashlib.sha256(p.encode() + b"\0" + open(p, "rb").read(1 << 20)).hexdigest()[:10]; \
+    n = re.sub(r"[^A-Za-z0-9._-]", "_", os.path.splitext(os.path.basename(p))[0]); \
+    print(f"{n}-{h}")' $(PARAMS_Q) 2>/dev/null)
+  ifeq ($(PARAMS_KEY),)
+    $(error PARAMS=$(PARAMS): cannot read this parameter file)
+  endif
+  OUT        := build/report-$(PARAMS_KEY)
+  PARAMS_ABS := $(shell realpath -- $(PARAMS_Q))
+  PARAMS_ARG := --params '$(subst ','\'',$(PARAMS_ABS))'
 endif
 
 # ---- sources ---------------------------------------------------------------------------------
@@ -40,7 +52,8 @@ FIG_DATA   := $(filter-out $(OUT)/data/table1.json $(OUT)/data/hypotheses.json \
                 $(OUT)/data/printed.json,$(DATA))
 
 # ---- make help ------------------------------------------------------------------------------
-.PHONY: help venv lock test lint audit codegen report model bench check-html readme-figure clean
+.PHONY: help venv lock test lint audit codegen report report-dir model bench check-html \
+        readme-figure clean
 
 help: ## List the targets
 	@echo "elevib - make targets (PARAMS=file.toml builds the report for your own elevator)"
@@ -92,7 +105,7 @@ build/model.json: $(DERIVATION) reports/model_export.py reports/io.py $(SIM) | $
 report: $(OUT)/report.html $(OUT)/report.md build/model.json ## Build the report -> build/report/
 	@echo "report: $(OUT)/report.html and $(OUT)/report.md"
 
-$(OUT)/data/%.json: $(SIM) reports/compute.py reports/io.py $(PARAMS_DEP) | $(STAMP)
+$(OUT)/data/%.json: $(SIM) reports/compute.py reports/io.py | $(STAMP)
 	$(PY) -m elevib.reports.compute $* $(PARAMS_ARG) --out $(OUT)
 
 $(OUT)/data/printed.json: $(DERIVATION) reports/printed_model.py
@@ -101,7 +114,7 @@ $(OUT)/data/derivation.json: $(DERIVATION) reports/derivation_doc.py reports/io.
 	$(PY) -m elevib.reports.derivation_doc --out $(OUT)
 
 $(OUT)/results.json: $(DATA) $(OUT)/data/derivation.json $(AUDIT) reports/results.py \
-                     $(PARAMS_DEP) | $(STAMP)
+                     | $(STAMP)
 	$(PY) -m elevib.reports.results --out $(OUT) $(PARAMS_ARG) --audit build/tables
 
 # All figures in one process (importing matplotlib costs more than drawing one figure); they
@@ -112,6 +125,9 @@ $(FIGS) $(FIGS:.png=.svg) &: $(FIG_DATA) reports/figures.py reports/io.py $(SIM)
 $(OUT)/report.md $(OUT)/report.html &: $(OUT)/results.json $(FIGS) $(TEMPLATES) \
                                        reports/render.py | $(STAMP)
 	$(PY) -m elevib.reports.render --results $(OUT)/results.json --out $(OUT)
+
+report-dir: ## Print the folder `make report` builds into (with PARAMS=...: name + hash)
+	@echo '$(subst ','\'',$(OUT))'
 
 readme-figure: build/report/figures/fig10.png ## Refresh the small figure the README shows
 	cp $< templates/readme-fig10.png

@@ -245,7 +245,10 @@ def cmd_simulate(args) -> int:
     if args.out is not None:
         _check_writable(args.out)
     amplitude = _amplitude_m(args, p)
-    outs = ("a_h", "x", "theta", "F1", "F2", "F3", "F4")
+    # The series written with --out; without it only what the summary needs is kept.
+    outs = ("a_h", "F1", "F2", "F3", "F4")
+    if args.out is not None:
+        outs = ("a_h", "x", "theta", "F1", "F2", "F3", "F4")
     r = response(
         p, args.excitation, args.distribution, amplitude, s, outputs=outs, final_state=False
     )

@@ -119,20 +119,22 @@ def rail_deflections_at(p: Parameters, force: float) -> dict[str, float]:
 
 
 def compute_fig8(p: Parameters, s: Settings, series: dict) -> dict:
-    """Sinusoidal rail, H = 1 mm, the three distributions.
+    """Sinusoidal rail, H = [run] amplitude, the three distributions.
 
     Keys: ``pp`` {distribution: metric [m/s^2]}, ``ratio_parallel_unilateral``,
     ``max_abs_symmetrical``; series CSV columns ``t``, one per distribution.
     """
     pp, ys = {}, {}
     for d in ("parallel", "symmetrical", "unilateral"):
-        y = response(p, "sinusoidal", d, H_REF, s)["a_h"]
+        y = response(p, "sinusoidal", d, p.amplitude, s)["a_h"]
         ys[d] = y
         pp[d] = metric(y, s)
     series["t"] = np.arange(ys["parallel"].size) / s.fs
     series.update(ys)
     # Sec. 3.1: both rails' errors may be superposed onto one rail (the other one ideal).
-    one_side_2h = response(p, "sinusoidal", "unilateral", 2 * H_REF, s)["a_h"]
+    # (The model is linear in H: twice the response at H is the response at 2 H, and stays
+    # inside the amplitude range at any H the file may give.)
+    one_side_2h = 2.0 * response(p, "sinusoidal", "unilateral", p.amplitude, s)["a_h"]
     superposed = float(
         np.max(np.abs(one_side_2h - ys["parallel"])) / np.max(np.abs(ys["parallel"]))
     )
@@ -141,7 +143,7 @@ def compute_fig8(p: Parameters, s: Settings, series: dict) -> dict:
         "ratio_parallel_unilateral": pp["parallel"] / pp["unilateral"],
         "superposition_error": superposed,
         "v0": p.v0,
-        "H_mm": H_REF * 1e3,
+        "H_mm": p.amplitude * 1e3,
         "max_abs_symmetrical": float(np.max(np.abs(ys["symmetrical"]))),
         "max_abs_unilateral": float(np.max(np.abs(ys["unilateral"]))),
     }
@@ -212,7 +214,7 @@ def compute_fig10(p: Parameters, s: Settings) -> dict:
 
 
 def compute_fig11(p: Parameters, s: Settings) -> dict:
-    """Stepped rail, H = 1 mm, velocity 3.25-5 m/s.
+    """Stepped rail, H = [run] amplitude, velocity 3.25-5 m/s.
 
     Keys: ``velocity``, ``pp``, ``frequency_hz`` (v0 / spatial period of the stepped model used),
     ``frequency_text_hz`` (v0 / delta_l, the mapping Sec. 3.3's numbers fit), ``period_m``,
@@ -224,7 +226,7 @@ def compute_fig11(p: Parameters, s: Settings) -> dict:
         VELOCITIES,
         excitation="stepped",
         distribution=DISTRIBUTION,
-        amplitude=H_REF,
+        amplitude=p.amplitude,
         params=p,
         settings=s,
     )
@@ -239,19 +241,22 @@ def compute_fig11(p: Parameters, s: Settings) -> dict:
         "crossing_velocity": _crossing(v, VELOCITIES),
         "above_at_start": bool(v[0] >= LIMIT),
         "extrema": local_extrema(VELOCITIES, v),
+        "H_mm": p.amplitude * 1e3,
     }
 
 
 def compute_fig12(p: Parameters, s: Settings) -> dict:
-    """Stepped rail, H = 1 mm, load 0-2000 kg. Keys: ``load_kg``, ``m0_kg``, ``pp``, ``trend``,
-    ``argmax_load``, ``extrema``."""
+    """Stepped rail, H = [run] amplitude, load 0-2000 kg.
+
+    Keys: ``load_kg``, ``m0_kg``, ``pp``, ``trend``, ``argmax_load``, ``extrema``, ``H_mm``.
+    """
     loads = LOADS[LOADS <= p.rated_load]
     v = sweep_array(
         "load",
         loads,
         excitation="stepped",
         distribution=DISTRIBUTION,
-        amplitude=H_REF,
+        amplitude=p.amplitude,
         params=p,
         settings=s,
     )
@@ -263,11 +268,12 @@ def compute_fig12(p: Parameters, s: Settings) -> dict:
         "trend": trend(v),
         "argmax_load": float(loads[np.argmax(v)]),
         "extrema": local_extrema(loads, v),
+        "H_mm": p.amplitude * 1e3,
     }
 
 
 def compute_fig13(p: Parameters, s: Settings) -> dict:
-    """Stepped rail, H = 1 mm, shoe spacing L = 3.2-5.0 m (centroid fixed).
+    """Stepped rail, H = [run] amplitude, shoe spacing L = 3.2-5.0 m (centroid fixed).
 
     Keys: ``spacing_m``, ``pp``, ``phase_pi`` (2 L / period, the top-bottom phase difference in
     units of pi for the stepped period used), ``argmax_m``, ``argmin_m``, ``extrema``, ``trend``.
@@ -277,7 +283,7 @@ def compute_fig13(p: Parameters, s: Settings) -> dict:
         SPACINGS,
         excitation="stepped",
         distribution=DISTRIBUTION,
-        amplitude=H_REF,
+        amplitude=p.amplitude,
         params=p,
         settings=s,
     )
@@ -291,11 +297,12 @@ def compute_fig13(p: Parameters, s: Settings) -> dict:
         "argmin_m": float(SPACINGS[np.argmin(v)]),
         "extrema": local_extrema(SPACINGS, v),
         "trend": trend(v),
+        "H_mm": p.amplitude * 1e3,
     }
 
 
 def compute_fig14(p: Parameters, s: Settings) -> dict:
-    """Each rail model, H = 1 mm, guide-shoe stiffness k2 = 60-150 N/mm.
+    """Each rail model, H = [run] amplitude, guide-shoe stiffness k2 = 60-150 N/mm.
 
     Keys: ``k2_N_per_mm``, ``pp`` {model: [...]}, ``trend`` {model: ...}, ``extrema`` {model}.
     """
@@ -306,7 +313,7 @@ def compute_fig14(p: Parameters, s: Settings) -> dict:
             K2_VALUES,
             excitation=ex,
             distribution=DISTRIBUTION,
-            amplitude=H_REF,
+            amplitude=p.amplitude,
             params=p,
             settings=s,
         )
@@ -317,7 +324,7 @@ def compute_fig14(p: Parameters, s: Settings) -> dict:
         "trend": tr,
         "extrema": ex_,
         "distribution": DISTRIBUTION,
-        "H_mm": H_REF * 1e3,
+        "H_mm": p.amplitude * 1e3,
         "v0": p.v0,
     }
 
@@ -521,8 +528,22 @@ TARGETS: dict[str, Callable] = {
 SERIES_TARGETS = ("fig8", "fig9")
 
 
+def check_report_parameters(params: Parameters) -> None:
+    """Refuse parameters a report cannot be meaningful for (before anything is computed).
+
+    Figs. 8 and 11-14 run at the file's ``[run] amplitude``; at ``H = 0`` every response is zero
+    and their ratios and trends are undefined.
+    """
+    if not params.amplitude > 0:
+        raise ValueError(
+            f"run.amplitude = {params.amplitude * 1e3:g} mm: a report needs H > 0 (Figs. 8 and "
+            "11-14 are computed at this amplitude); elevib simulate accepts 0"
+        )
+
+
 def run_target(name: str, params: Parameters, settings: Settings, out_dir: Path) -> Path:
     """Compute one target and write its data file(s); returns the JSON path."""
+    check_report_parameters(params)
     if name not in TARGETS:
         raise ValueError(f"target {name!r}: must be one of {', '.join(TARGETS)}")
     data_dir = Path(out_dir) / "data"

@@ -289,7 +289,7 @@ def plot_fig8(data_dir: Path) -> Figure:
     ax.axvspan(t_half, t_all[-1], color="0.94", zorder=0)
     ax.set_xlim(t_all[0], t_all[-1])
     ax.set_ylabel("cabin acceleration [m/s²]")
-    ax.set_title("Fig. 8: sinusoidal rail, H = 1 mm, $v_0$ = 2.5 m/s")
+    ax.set_title(f"Fig. 8: sinusoidal rail, H = {d['H_mm']:g} mm, $v_0$ = {d['v0']:g} m/s")
     lo, hi = ax.get_ylim()
     ax.set_ylim(lo, hi + 0.45 * (hi - lo))
     ax.legend(loc="upper right")
@@ -432,7 +432,15 @@ def plot_fig11(data_dir: Path) -> Figure:
     v, pp = np.asarray(d["velocity"]), np.asarray(d["pp"])
     fig = _figure((6.5, 4.4))
     ax = fig.add_subplot()
-    ax.plot(v, pp, "o-", color=MODEL_COLORS["stepped"], ms=2.5, lw=1.5, label="stepped, H = 1 mm")
+    ax.plot(
+        v,
+        pp,
+        "o-",
+        color=MODEL_COLORS["stepped"],
+        ms=2.5,
+        lw=1.5,
+        label=f"stepped, H = {d['H_mm']:g} mm",
+    )
     _limit_line(ax)
     ax.set_xlim(v[0], v[-1])
     ax.set_ylim(0, 1.1 * max(float(pp.max()), LIMIT))
@@ -442,7 +450,10 @@ def plot_fig11(data_dir: Path) -> Figure:
     top.set_xlabel(f"f = $v_0$ / {d['period_m']:g} m [Hz]  (stepped period simulated)", fontsize=9)
     top2 = ax.secondary_xaxis(1.22, functions=_linear_map(v, d["frequency_text_hz"]))
     top2.set_xlabel("f = $v_0$ / Δl [Hz]  (paper's Sec. 3.3 mapping, 1.3-2.0 Hz)", fontsize=9)
-    fig.suptitle("Fig. 11: stepped rail (H = 1 mm) at running velocities 3.25-5 m/s", fontsize=10)
+    fig.suptitle(
+        f"Fig. 11: stepped rail (H = {d['H_mm']:g} mm) at running velocities 3.25-5 m/s",
+        fontsize=10,
+    )
     ax.legend(loc="lower right")
     return fig
 
@@ -457,7 +468,14 @@ def plot_fig12(data_dir: Path) -> Figure:
     load, pp = np.asarray(d["load_kg"]), np.asarray(d["pp"])
     fig = _figure()
     ax = fig.add_subplot()
-    ax.plot(load, pp, "o-", color=MODEL_COLORS["stepped"], ms=2.5, label="stepped, H = 1 mm")
+    ax.plot(
+        load,
+        pp,
+        "o-",
+        color=MODEL_COLORS["stepped"],
+        ms=2.5,
+        label=f"stepped, H = {d['H_mm']:g} mm",
+    )
     _limit_line(ax)
     i = int(np.argmax(pp))
     ax.plot([load[i]], [pp[i]], "v", color="k", ms=7, zorder=5)
@@ -490,7 +508,7 @@ def plot_fig13(data_dir: Path) -> Figure:
     L, pp = np.asarray(d["spacing_m"]), np.asarray(d["pp"])
     fig = _figure()
     ax = fig.add_subplot()
-    ax.plot(L, pp, "-", color=MODEL_COLORS["stepped"], label="stepped, H = 1 mm")
+    ax.plot(L, pp, "-", color=MODEL_COLORS["stepped"], label=f"stepped, H = {d['H_mm']:g} mm")
     _limit_line(ax)
     span = L[-1] - L[0]
     half = d["period_m"] / 2
@@ -548,7 +566,9 @@ def plot_fig14(data_dir: Path) -> Figure:
     ax.set_xlabel("guide-shoe spring stiffness $k_2$ [N/mm]")
     ax.set_ylabel(PP_LABEL)
     where = f"{d['distribution']} rail, " if "distribution" in d else ""
-    ax.set_title(f"Fig. 14: effect of the guide-shoe spring ({where}H = 1 mm)", fontsize=10)
+    ax.set_title(
+        f"Fig. 14: effect of the guide-shoe spring ({where}H = {d['H_mm']:g} mm)", fontsize=10
+    )
     ax.legend(loc="upper left", ncols=3)
     return fig
 

@@ -6,13 +6,15 @@ Same inputs give the same bytes: JSON keys are sorted, floats are rounded to 10 
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
+import stat
 import tempfile
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 from pathlib import Path
-from typing import Any
+from typing import Any, BinaryIO
 
 import numpy as np
 
@@ -41,20 +43,48 @@ def clean(obj: Any) -> Any:
     return obj
 
 
-def write_bytes(path: str | Path, data: bytes) -> Path:
-    """Write ``data`` to ``path`` atomically (temporary file in the same folder, then rename)."""
+def _refuse_special(path: Path) -> None:
+    """Refuse to replace anything but a regular file or a missing path (symlink, FIFO, device)."""
+    try:
+        st = os.lstat(path)
+    except FileNotFoundError:
+        return
+    if not stat.S_ISREG(st.st_mode):
+        kind = "a folder" if stat.S_ISDIR(st.st_mode) else "not a regular file"
+        if stat.S_ISLNK(st.st_mode):
+            kind = "a symbolic link"
+        raise ValueError(f"{path}: exists and is {kind}; refusing to replace it")
+
+
+@contextlib.contextmanager
+def _atomic(path: str | Path) -> Iterator[BinaryIO]:
+    """A binary file handle whose contents replace ``path`` only when the block succeeds."""
     path = Path(path)
+    _refuse_special(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    except OSError as exc:  # name the output, not the temporary file
+        raise OSError(exc.errno, f"cannot write here: {exc.strerror}", str(path)) from None
     try:
         with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
+            yield fh
         os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes 0600; give the usual permissions
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
-    return path
+
+
+def write_bytes(path: str | Path, data: bytes) -> Path:
+    """Write ``data`` to ``path`` atomically (temporary file in the same folder, then rename).
+
+    An existing ``path`` that is not a regular file (a symbolic link, FIFO, device, folder) is
+    refused with a :class:`ValueError`, never replaced.
+    """
+    with _atomic(path) as fh:
+        fh.write(data)
+    return Path(path)
 
 
 def write_text(path: str | Path, text: str) -> Path:
@@ -85,9 +115,19 @@ def write_csv(path: str | Path, columns: dict[str, Iterable[float]]) -> Path:
     n = {c.size for c in cols}
     if len(n) != 1:
         raise ValueError(f"columns of {path} have different lengths {sorted(n)}")
-    lines = [",".join(names)]
-    lines += [",".join(f"{v:.10g}" for v in row) for row in zip(*cols, strict=True)]
-    return write_text(path, "\n".join(lines) + "\n")
+    with _atomic(path) as fh:
+        fh.write((",".join(names) + "\n").encode("utf-8"))
+        if cols and cols[0].size:
+            # Rows in blocks: memory stays at one block whatever the record's length.
+            row = ",".join(["%.10g"] * len(cols)) + "\n"
+            for i in range(0, cols[0].size, CSV_BLOCK):
+                block = np.column_stack([c[i : i + CSV_BLOCK] for c in cols]).tolist()
+                fh.write("".join([row % tuple(r) for r in block]).encode("utf-8"))
+    return Path(path)
+
+
+#: Rows of a CSV file formatted at a time.
+CSV_BLOCK = 1 << 15
 
 
 def read_csv(path: str | Path) -> dict[str, np.ndarray]:

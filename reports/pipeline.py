@@ -58,6 +58,7 @@ def build_report(
     dest = Path(out).resolve()
     params_path = str(Path(params_file).resolve()) if params_file is not None else None
     params = load_parameters(params_path)  # a bad file stops here, before anything is written
+    compute.check_report_parameters(params)
     dest.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=f".{dest.name}.", dir=dest.parent))
     try:

@@ -142,14 +142,18 @@ SAMPLE_BYTES = 56
 WHOLE_RECORD_BYTES = 1000
 
 
-def _knots_per_channel(params: Parameters, excitation: str, settings: Settings, t_end: float):
-    """Knots the rail of one channel has over ``[0, t_end]`` (the smooth rail: the grid)."""
+def rail_knots(params: Parameters, excitation: str, settings: Settings, t_end: float) -> float:
+    """Estimated knots of the four rail inputs over ``[0, t_end]``, before building them.
+
+    A smooth rail (the sinusoid) is interpolated on the sampling grid, which the four channels
+    share; the others have their own switching instants, a fixed number per spatial period.
+    """
     prof = make_profile(excitation, 1.0, params.delta_l, settings.period)
     if getattr(prof, "smooth", False):
-        return samples(t_end, settings.fs)
+        return samples(t_end, settings.fs) + 8
     lam = settings.period or DEFAULT_PERIODS[excitation] * params.delta_l
     per_period = max(len(prof.knots(0.0, lam * (1 - 1e-9))), 1)
-    return per_period * (params.v0 * t_end / lam + 3) + 2
+    return 4 * (per_period * (params.v0 * t_end / lam + 3) + 2)
 
 
 def check_budget(
@@ -179,7 +183,7 @@ def check_budget(
                 f"{MAX_SAMPLES:.0e} (raise the velocity or use another initial state)"
             )
         t_input = max(t_input, period)
-    knots = 4 * _knots_per_channel(params, excitation, settings, t_input)
+    knots = rail_knots(params, excitation, settings, t_input)
     if knots > limits.MAX_KNOTS:
         raise LimitError(
             f"the {excitation} rail over {t_input:g} s at v0 = {params.v0:g} m/s with "
