@@ -45,6 +45,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
+from elevib.sim.limits import RANGES
 from elevib.sim.params import Parameters
 
 __all__ = [
@@ -371,6 +372,14 @@ class SampledProfile:
             )
         if not (np.all(np.isfinite(s)) and np.all(np.isfinite(u))):
             raise ValueError("user profile: positions and values must be finite")
+        # One range for every rail error (the amplitude's row of the limits table): a profile
+        # given in mm instead of m is caught here instead of giving hundreds of m/s^2.
+        worst = float(np.max(np.abs(u)))
+        if not RANGES["amplitude"].admits(worst):
+            raise ValueError(
+                f"user profile: values up to {worst:g} m: a rail error must lie within "
+                f"+-{RANGES['amplitude'].high:g} m (values in mm instead of m?)"
+            )
         d = np.diff(s)
         if np.any(d < 0) or np.any((d[1:] == 0) & (d[:-1] == 0)) or d[0] == 0 or d[-1] == 0:
             raise ValueError(

@@ -83,7 +83,8 @@ class Settings:
 
     def __post_init__(self) -> None:
         def bad(name, value, allowed):
-            raise LimitError(f"setting {name} = {value!r}: must be {allowed}")
+            shown = f"{value:g}" if isinstance(value, float) else repr(value)
+            raise LimitError(f"setting {name} = {shown}: must be {allowed}")
 
         for name in ("duration", "fs", "height", "skip"):
             v = getattr(self, name)
