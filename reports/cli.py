@@ -293,8 +293,8 @@ def cmd_simulate(args) -> int:
         )
         print(
             f"  literal max-min: {res['peak_to_peak_literal_m_s2']:.4f} m/s^2; "
-            f"ISO 18738 max pk-pk: {res['iso18738_max_peak_to_peak_m_s2']:.4f}; "
-            f"A95: {res['iso18738_a95_m_s2']:.4f}"
+            f"ISO 18738 max pk-pk: {_iso(res['iso18738_max_peak_to_peak_m_s2'])}; "
+            f"A95: {_iso(res['iso18738_a95_m_s2'])}"
         )
         if args.out is not None and not args.quiet:
             print(f"  time series written to {args.out}")
@@ -309,6 +309,11 @@ def _or_nan(f, a) -> float:
         return float(f(a))
     except ValueError:
         return float("nan")
+
+
+def _iso(value: float) -> str:
+    """An ISO metric for the text summary; undefined ones say why."""
+    return f"{value:.4f}" if math.isfinite(value) else "n/a (too few zero crossings)"
 
 
 def _finite(obj):
