@@ -322,7 +322,7 @@ def test_peak_to_peak_literal_is_max_minus_min(params):
         ({"initial_state": "warm"}, "initial_state"),
         ({"lead": "left"}, "lead"),
         ({"skip": 50.0}, "skip"),
-        ({"duration": 1e6, "fs": 1e5}, "samples"),
+        ({"duration": 3600.0, "fs": 1e5}, "samples"),
     ],
 )
 def test_bad_settings(kwargs, match):
