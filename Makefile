@@ -21,6 +21,7 @@ STAMP  := $(VENV)/.installed-stamp
 PARAMS ?=
 ifeq ($(strip $(PARAMS)),)
   OUT        := build/report
+  PARAMS_KEY := table1
   PARAMS_ARG :=
 else
   PARAMS_Q   := '$(subst ','\'',$(PARAMS))'
@@ -36,6 +37,9 @@ else
   PARAMS_ABS := $(shell realpath -- $(PARAMS_Q))
   PARAMS_ARG := --params '$(subst ','\'',$(PARAMS_ABS))'
 endif
+# Which parameter file (name + hash) the folder holds, next to it: rewritten only when it changes,
+# so that a folder given as OUT=... is rebuilt when PARAMS names other contents.
+PARAMS_STAMP = $(OUT).params
 
 # ---- sources ---------------------------------------------------------------------------------
 DERIVATION := $(wildcard derivation/*.py)
@@ -105,7 +109,13 @@ build/model.json: $(DERIVATION) reports/model_export.py reports/io.py $(SIM) | $
 report: $(OUT)/report.html $(OUT)/report.md build/model.json ## Build the report -> build/report/
 	@echo "report: $(OUT)/report.html and $(OUT)/report.md"
 
-$(OUT)/data/%.json: $(SIM) reports/compute.py reports/io.py | $(STAMP)
+$(PARAMS_STAMP): FORCE
+	@mkdir -p $(@D)
+	@test "$$(cat $@ 2>/dev/null)" = '$(PARAMS_KEY)' || echo '$(PARAMS_KEY)' > $@
+
+FORCE:
+
+$(OUT)/data/%.json: $(SIM) reports/compute.py reports/io.py $(PARAMS_STAMP) | $(STAMP)
 	$(PY) -m elevib.reports.compute $* $(PARAMS_ARG) --out $(OUT)
 
 $(OUT)/data/printed.json: $(DERIVATION) reports/printed_model.py
@@ -114,7 +124,7 @@ $(OUT)/data/derivation.json: $(DERIVATION) reports/derivation_doc.py reports/io.
 	$(PY) -m elevib.reports.derivation_doc --out $(OUT)
 
 $(OUT)/results.json: $(DATA) $(OUT)/data/derivation.json $(AUDIT) reports/results.py \
-                     | $(STAMP)
+                     $(PARAMS_STAMP) | $(STAMP)
 	$(PY) -m elevib.reports.results --out $(OUT) $(PARAMS_ARG) --audit build/tables
 
 # All figures in one process (importing matplotlib costs more than drawing one figure); they

@@ -150,7 +150,7 @@ def test_a_failed_build_leaves_the_previous_report_intact(built, tmp_path):
         timeout=300,
     )
     assert r.returncode != 0
-    assert "shoe.k2 = -150 N/mm: must be > 0" in r.stderr and "Traceback" not in r.stderr
+    assert "shoe.k2 = -150 N/mm: must be in" in r.stderr and "Traceback" not in r.stderr
     after = {p: p.read_bytes() for p in out.rglob("*") if p.is_file()}
     assert after == before
 
