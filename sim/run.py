@@ -14,7 +14,16 @@ import numpy as np
 
 from elevib.sim import limits
 from elevib.sim import metrics as _metrics
-from elevib.sim.excitation import DEFAULT_PERIODS, DISTRIBUTIONS, LEADS, make_profile, rail_inputs
+from elevib.sim.excitation import (
+    DEFAULT_PERIODS,
+    DISTRIBUTIONS,
+    LEADS,
+    PiecewiseLinear,
+    channel_offsets,
+    distribution_signs,
+    make_profile,
+    rail_inputs,
+)
 from elevib.sim.limits import MAX_SAMPLES, RANGES, LimitError
 from elevib.sim.params import Parameters
 from elevib.sim.solver import (
@@ -33,7 +42,16 @@ METRICS = ("literal", "iso_max", "a95")
 WEIGHTINGS = ("none", "wd")
 #: The limit of GB/T 10058-2009 on the maximum peak-to-peak horizontal acceleration [m/s^2].
 LIMIT = 0.20
-__all__ = ["LIMIT", "MAX_SAMPLES", "Settings", "check_budget", "metric", "peak_to_peak", "response"]
+__all__ = [
+    "LIMIT",
+    "MAX_SAMPLES",
+    "Settings",
+    "SmoothRails",
+    "check_budget",
+    "metric",
+    "peak_to_peak",
+    "response",
+]
 
 
 @dataclass(frozen=True)
@@ -185,6 +203,13 @@ def check_budget(
             )
         t_input = max(t_input, period)
     knots = rail_knots(params, excitation, settings, t_input)
+    if _streams_smooth(excitation, settings):
+        # The smooth rail of a streamed record is made block by block (SmoothRails); only the
+        # periodic start's period is built whole.
+        t_whole = (
+            temporal_period(params, excitation, settings) if t_input > settings.duration else 0
+        )
+        knots = samples(t_whole, settings.fs) + 8 if t_whole else 8
     if knots > limits.MAX_KNOTS:
         raise LimitError(
             f"the {excitation} rail over {t_input:g} s at v0 = {params.v0:g} m/s with "
@@ -202,6 +227,46 @@ def check_budget(
             f"{limits.MEMORY_BUDGET / 2**20:.0f} MiB (shorten the record or lower fs)"
         )
     return {"samples": n, "knots": knots, "bytes": need}
+
+
+def _streams_smooth(excitation: str, settings: Settings) -> bool:
+    """Whether a case's rail is smooth and its record long: its inputs are made block by block."""
+    smooth = getattr(make_profile(excitation, 1.0, 1.0, settings.period), "smooth", False)
+    return smooth and samples(settings.duration, settings.fs) > STREAM_BLOCK
+
+
+@dataclass(frozen=True)
+class SmoothRails:
+    """The four inputs of a smooth (sinusoidal) rail on the sampling grid, made window by window.
+
+    The same function as :func:`~elevib.sim.excitation.rail_inputs` gives (the interpolant of the
+    profile on the grid ``k / fs``), built only for the window a block of the streamed solver
+    asks for (:meth:`window`), so a long record never holds the knots of the whole record.
+    """
+
+    profile: object
+    signs: np.ndarray
+    offsets: np.ndarray
+    v0: float
+    fs: float
+
+    @classmethod
+    def of(cls, params, excitation, distribution, amplitude, settings) -> SmoothRails:
+        """The rails of a case."""
+        prof = make_profile(excitation, amplitude, params.delta_l, settings.period)
+        signs = distribution_signs(distribution)
+        return cls(prof, signs, channel_offsets(params, settings.lead), params.v0, settings.fs)
+
+    def window(self, t0: float, t1: float) -> PiecewiseLinear:
+        """The inputs on the grid knots from (just before) ``t0`` to (just after) ``t1``."""
+        k0 = max(int(np.floor(t0 * self.fs)) - 2, 0)
+        k1 = int(np.ceil(t1 * self.fs)) + 2
+        t = np.arange(k0, k1 + 1) / self.fs
+        values = np.vstack(
+            [self.signs[c] * self.profile.value(self.offsets[c] + self.v0 * t) for c in range(4)]
+        )
+        values[self.signs == 0.0] = 0.0
+        return PiecewiseLinear(t, values, values.copy())
 
 
 def check_case(excitation: str, distribution: str, amplitude: float) -> None:
@@ -340,7 +405,15 @@ def response(
     for msg in resolution_check(system, settings.fs):
         warnings.warn(msg, ResolutionWarning, stacklevel=2)
     t = time_grid(settings.duration, settings.fs)
-    if inputs is None:
+    if inputs is None and _streams_smooth(excitation, settings):
+        # A long record of a smooth rail: the solver makes its inputs block by block; the
+        # initial state needs them only at t = 0 (or over one period).
+        sampled = SmoothRails.of(params, excitation, distribution, amplitude, settings)
+        start = 2.0 / settings.fs
+        if settings.initial_state == "periodic":
+            start = max(start, temporal_period(params, excitation, settings))
+        u = sampled.window(0.0, start)
+    elif inputs is None:
         u = case_rails(params, excitation, distribution, amplitude, settings)
         # A long record is streamed by the solver from the knots; a short one is sampled here.
         sampled = sample_input(u, t) if t.size <= STREAM_BLOCK else u

@@ -360,6 +360,7 @@ def _simulate_streamed(
 ) -> tuple[np.ndarray, np.ndarray | None]:
     """The modal method block by block: memory per sample is the requested outputs only.
 
+    ``u`` has knots (``t``, ``left``, ``right``) or makes them for a window (``u.window(t0, t1)``).
     Block ``[i0, i1]`` resolves only the knots near it, runs the complex first-order recurrence
     of each mode from the modal state at ``t[i0]`` (the last sample of the block before) and
     writes the outputs of its samples; the state at ``t[i1]`` starts the next block.  Exactly the
@@ -373,9 +374,11 @@ def _simulate_streamed(
     Gm = mf.W[keep] @ system.B
     Ga, Gb = Gm * alpha[:, None], Gm * beta[:, None]
     Dr, Er = system.D[rows], system.E[rows]
-    T = np.asarray(u.t, dtype=float)
-    L = np.asarray(u.left, dtype=float)
-    R = np.asarray(u.right, dtype=float)
+    lazy = hasattr(u, "window")  # inputs made per window (a smooth rail, see run.SmoothRails)
+    if not lazy:
+        T = np.asarray(u.t, dtype=float)
+        L = np.asarray(u.left, dtype=float)
+        R = np.asarray(u.right, dtype=float)
     N = t.size
     y = np.empty((len(rows), N))
     eta = mf.W[keep] @ x0
@@ -383,9 +386,12 @@ def _simulate_streamed(
     while True:
         i1 = min(i0 + block, N - 1)
         tb = t[i0 : i1 + 1]
-        lo = max(int(np.searchsorted(T, tb[0], side="right")) - 3, 0)
-        hi = min(int(np.searchsorted(T, tb[-1], side="left")) + 3, T.size)
-        s = sample_input(_Knots(T[lo:hi], L[:, lo:hi], R[:, lo:hi]), tb, h)
+        if lazy:
+            s = sample_input(u.window(tb[0], tb[-1]), tb, h)
+        else:
+            lo = max(int(np.searchsorted(T, tb[0], side="right")) - 3, 0)
+            hi = min(int(np.searchsorted(T, tb[-1], side="left")) + 3, T.size)
+            s = sample_input(_Knots(T[lo:hi], L[:, lo:hi], R[:, lo:hi]), tb, h)
         corr_k, corr = _interior_corrections(tb, s, lam, Gm, alpha, beta)
         drive = np.empty((lam.size, tb.size), dtype=complex)
         drive[:, 0] = eta

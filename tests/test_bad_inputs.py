@@ -472,3 +472,24 @@ def test_rail_in_mm_instead_of_m_refused():
     SampledProfile(s, 1e-3 * np.sin(s))  # metres: fine
     with pytest.raises(ValueError, match="mm instead of m"):
         SampledProfile(s, np.sin(s) * 2.0)
+
+
+@pytest.mark.parametrize("initial", ["rest", "periodic"])
+def test_smooth_rail_made_block_by_block(initial):
+    """7. A long sinusoidal record makes its rail per block (run.SmoothRails): the response is
+    the one of the whole interpolant built at once."""
+    from elevib.sim.params import load_parameters
+    from elevib.sim.run import Settings, case_inputs, case_system, initial_state, response
+    from elevib.sim.solver import STREAM_BLOCK, simulate, time_grid
+
+    p = load_parameters()
+    s = Settings(duration=1.2 * STREAM_BLOCK / 1000.0, fs=1000.0, initial_state=initial)
+    outs = ("a_h", "F1")
+    streamed = response(p, "sinusoidal", "parallel", 1e-3, s, outputs=outs, final_state=False)
+    sys_ = case_system(p, s)
+    u, sampled = case_inputs(p, "sinusoidal", "parallel", 1e-3, s)
+    x0 = initial_state(sys_, u, p, "sinusoidal", s)
+    t = time_grid(s.duration, s.fs)
+    whole = simulate(sys_, sampled, t, x0=x0, outputs=outs, final_state=False)
+    scale = np.max(np.abs(whole.y), axis=1, keepdims=True)
+    assert np.max(np.abs(streamed.y - whole.y) / scale) < 1e-9
