@@ -37,9 +37,15 @@ else
   PARAMS_ABS := $(shell realpath -- $(PARAMS_Q))
   PARAMS_ARG := --params '$(subst ','\'',$(PARAMS_ABS))'
 endif
-# Which parameter file (name + hash) the folder holds, next to it: rewritten only when it changes,
-# so that a folder given as OUT=... is rebuilt when PARAMS names other contents.
-PARAMS_STAMP = $(OUT).params
+# Which parameter file (name + hash) the folder holds, in a file next to it, rewritten (when a
+# report is asked for) only when it changes: a folder given as OUT=... is rebuilt when PARAMS
+# names other contents, and `make -n` stays quiet when nothing changed.
+PARAMS_STAMP := $(OUT).params
+ifneq ($(filter report check-html readme-figure build/% $(OUT)/%,$(MAKECMDGOALS)),)
+  _STAMPED := $(shell mkdir -p '$(subst ','\'',$(dir $(OUT)))' && \
+    { test "$$(cat '$(subst ','\'',$(PARAMS_STAMP))' 2>/dev/null)" = '$(PARAMS_KEY)' || \
+      echo '$(PARAMS_KEY)' > '$(subst ','\'',$(PARAMS_STAMP))'; })
+endif
 
 # ---- sources ---------------------------------------------------------------------------------
 DERIVATION := $(wildcard derivation/*.py)
@@ -109,11 +115,8 @@ build/model.json: $(DERIVATION) reports/model_export.py reports/io.py $(SIM) | $
 report: $(OUT)/report.html $(OUT)/report.md build/model.json ## Build the report -> build/report/
 	@echo "report: $(OUT)/report.html and $(OUT)/report.md"
 
-$(PARAMS_STAMP): FORCE
-	@mkdir -p $(@D)
-	@test "$$(cat $@ 2>/dev/null)" = '$(PARAMS_KEY)' || echo '$(PARAMS_KEY)' > $@
-
-FORCE:
+$(PARAMS_STAMP):
+	@echo '$(PARAMS_KEY)' > $@
 
 $(OUT)/data/%.json: $(SIM) reports/compute.py reports/io.py $(PARAMS_STAMP) | $(STAMP)
 	$(PY) -m elevib.reports.compute $* $(PARAMS_ARG) --out $(OUT)
