@@ -19,7 +19,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, assume, event, given, settings
 from hypothesis import strategies as st
 
 from elevib.reports.cli import main
@@ -47,7 +47,8 @@ NASTY = [
 def _value(spec) -> st.SearchStrategy[str]:
     base = TABLE1[spec.section][spec.key]
     scaled = st.sampled_from([0.5, 1.0, 2.0, 1e-3, 1e3, 1e6]).map(lambda f: repr(base * f))
-    return st.one_of(scaled, st.sampled_from([str(v) for v in NASTY]))
+    nasty = st.sampled_from([str(v) for v in NASTY])
+    return st.one_of(scaled, scaled, scaled, nasty)  # mostly plausible values, some nasty ones
 
 
 @st.composite
@@ -64,7 +65,7 @@ def parameter_files(draw) -> str:
             key = f'"{spec.key}"' if style == "quoted" else spec.key
             lines += [f"[{spec.section}]", f"{key} = {v}"]
     extra = draw(
-        st.sampled_from(["", "", "", "[cabinet]\nm = 1", "[shoe]\nk3 = 1", "[shoe\n", "\x00"])
+        st.sampled_from([""] * 9 + ["[cabinet]\nm = 1", "[shoe]\nk3 = 1", "[shoe\n", "\x00"])
     )
     text = "\n".join(lines + [extra]) + "\n"
     if draw(st.booleans()):
@@ -181,7 +182,7 @@ def _run_in_process(argv: list[str], capsys) -> tuple[int, str, str]:
 
 
 FUZZ = settings(
-    max_examples=120,
+    max_examples=200,
     deadline=None,
     suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.filter_too_much],
 )
@@ -202,6 +203,7 @@ def test_fuzz_cli(tmp_path_factory, capsys, text, cmd, json_out, out):
         wrote = folder / "series.csv"
         argv += ["--out", str(wrote)]
     code, stdout, stderr = _run_in_process(["-q", *argv], capsys)
+    event(f"{argv[0]} exit {code}")
     _check(code, stdout, stderr, folder, wrote)
     if code == 0 and wrote is not None:
         assert wrote.is_file()
