@@ -21,6 +21,7 @@ from elevib.sim.run import (
     Settings,
     case_inputs,
     case_system,
+    check_budget,
     check_case,
     initial_state,
     metric,
@@ -46,37 +47,51 @@ class Variable:
         Factor from that unit to SI.
     doc : str
         What changes, and how.
+    quantity : str
+        The row of :data:`elevib.sim.limits.RANGES` its values are checked against.
     """
 
     name: str
     unit: str
     scale: float
     doc: str
+    quantity: str = "positive"
 
 
 VARIABLES: dict[str, Variable] = {
-    "amplitude": Variable("amplitude", "mm", 1e-3, "excitation amplitude H (Fig. 10)"),
+    "amplitude": Variable(
+        "amplitude", "mm", 1e-3, "excitation amplitude H (Fig. 10)", quantity="amplitude"
+    ),
     "velocity": Variable(
         "velocity",
         "m/s",
         1.0,
         "running velocity v0; the rail's spatial period is fixed, so the "
         "excitation frequency is v0 / period (Fig. 11)",
+        quantity="velocity",
     ),
     "load": Variable(
-        "load", "kg", 1.0, "passenger load; m0 = cabin and frame + load + 4 m_b (Fig. 12)"
+        "load",
+        "kg",
+        1.0,
+        "passenger load; m0 = cabin and frame + load + 4 m_b (Fig. 12)",
+        quantity="load",
     ),
     "spacing": Variable(
         "spacing",
         "m",
         1.0,
         "shoe spacing L = l1 + l2 with the centroid fixed, see Parameters.with_spacing (Fig. 13)",
+        quantity="distance",
     ),
-    "k2": Variable("k2", "N/mm", 1e3, "guide-shoe spring stiffness k2 (Fig. 14)"),
+    "k2": Variable(
+        "k2", "N/mm", 1e3, "guide-shoe spring stiffness k2 (Fig. 14)", quantity="stiffness"
+    ),
 }
 
 
-def _apply(params: Parameters, variable: str, value_si: float) -> Parameters:
+def apply_variable(params: Parameters, variable: str, value_si: float) -> Parameters:
+    """``params`` with ``variable`` set to ``value_si`` (SI; not for the amplitude)."""
     if variable == "velocity":
         return params.replace(v0=value_si)
     if variable == "load":
@@ -135,7 +150,7 @@ def _metrics(
     shared = case_system(params, settings) if variable == "velocity" else None
     systems, inputs, x0 = [], [], []
     for v in values:
-        p = _apply(params, variable, v * scale)
+        p = apply_variable(params, variable, v * scale)
         sys_ = shared or case_system(p, settings)
         u, sampled = fixed or case_inputs(p, excitation, distribution, amplitude, settings)
         systems.append(sys_)
@@ -171,6 +186,7 @@ def _prepare(variable, values, excitation, distribution, amplitude, params, sett
         params = load_parameters()
     settings = settings or Settings()
     check_case(excitation, distribution, amplitude)
+    check_budget(params, excitation, settings)
     vals = [float(v) for v in values]
     for v in vals:
         if not np.isfinite(v):
