@@ -30,7 +30,7 @@ class UsageError(ValueError):
 
 def register(add) -> None:
     """Add the ``study`` parser (light imports only)."""
-    from elevib.reports.cli import _common, _float_in
+    from elevib.reports.cli import _common, _option
 
     p = add("study", "design studies on random rails (tolerance Monte Carlo)", EXAMPLES)
     sub = p.add_subparsers(dest="study", metavar="STUDY", required=True)
@@ -49,13 +49,13 @@ def register(add) -> None:
     t.add_argument("--batch", type=int, default=2000, help="cases per batch/task (2000)")
     t.add_argument(
         "--step-mm",
-        type=_float_in("--step-mm", 0.0, 10.0),
+        type=_option("--step-mm", "tolerance", 1e-3, "mm"),
         default=0.5,
         help="joint step tolerance +- [mm], 0-10 (default 0.5)",
     )
     t.add_argument(
         "--kink-mm-per-m",
-        type=_float_in("--kink-mm-per-m", 0.0, 10.0),
+        type=_option("--kink-mm-per-m", "slope", 1e-3, "mm/m"),
         default=0.0,
         help="joint kink tolerance +- [mm/m], 0-10 (default 0)",
     )
@@ -87,7 +87,7 @@ def register(add) -> None:
     a.add_argument("--speeds", default="1,1.5,2,2.5,3,3.5,4,5,6", help="speeds [m/s], a,b,c")
     a.add_argument("--cases", type=int, default=2000, help="random rails per speed (2000)")
     a.add_argument("--seed", type=int, default=0, help="seed (0)")
-    a.add_argument("--risk", type=_float_in("--risk", 0.0, 1.0, lo_open=True), default=0.05)
+    a.add_argument("--risk", type=_option("--risk", "risk"), default=0.05)
     a.add_argument("--tolerance-distribution", choices=("uniform", "normal"), default="uniform")
     _common(a)
     a.add_argument("--out", type=Path, default=Path("build/study-allowable"), help="folder")

@@ -356,10 +356,15 @@ class SampledProfile:
         value is the left limit, the second the right limit).
     values : array_like, shape (N,)
         Rail error [m] at each position.
+    check_range : bool
+        Refuse values outside the amplitude range of :data:`elevib.sim.limits.RANGES` (a
+        measured rail given in mm instead of m).  Off only for the unit basis profiles that a
+        study scales afterwards (:mod:`elevib.sim.study`).
     """
 
     positions: np.ndarray
     values: np.ndarray
+    check_range: bool = field(default=True, repr=False)
     smooth: bool = field(default=False, init=False)
 
     def __post_init__(self) -> None:
@@ -375,7 +380,7 @@ class SampledProfile:
         # One range for every rail error (the amplitude's row of the limits table): a profile
         # given in mm instead of m is caught here instead of giving hundreds of m/s^2.
         worst = float(np.max(np.abs(u)))
-        if not RANGES["amplitude"].admits(worst):
+        if self.check_range and not RANGES["amplitude"].admits(worst):
             raise ValueError(
                 f"user profile: values up to {worst:g} m: a rail error must lie within "
                 f"+-{RANGES['amplitude'].high:g} m (values in mm instead of m?)"

@@ -160,6 +160,9 @@ RANGES: dict[str, Range] = {
     "height": Range("m", -100.0, 100.0, doc="then checked to lie between the shoes"),
     "sweep_step": Range("", 0.0, 1e9, low_open=True),
     "skip": Range("s", 0.0, 3600.0),
+    "tolerance": Range("m", 0.0, 0.01, doc="an installation tolerance of a joint, up to 10 mm"),
+    "slope": Range("", 0.0, 0.01, doc="a joint kink, up to 10 mm per m"),
+    "risk": Range("", 0.0, 1.0, low_open=True, doc="a probability of exceeding a limit"),
 }
 # fmt: on
 

@@ -193,7 +193,7 @@ def _shifted(profile: SampledProfile, origin: float, sign: float) -> SampledProf
     u = profile.values
     if sign < 0:
         s, u = s[::-1], u[::-1]
-    return SampledProfile(s, u)
+    return SampledProfile(s, u, check_range=profile.check_range)
 
 
 def _merge(a: PiecewiseLinear, b: PiecewiseLinear, tol: float = 1e-9) -> PiecewiseLinear:

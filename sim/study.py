@@ -178,8 +178,13 @@ def _unit_rails(study: Study, joints: np.ndarray) -> list[Rails]:
     out = []
     for side in (0, 1):
         for s in joints:
-            step = SampledProfile(np.array([0.0, s, s, end]), np.array([0.0, 0.0, 1.0, 1.0]))
-            kink = SampledProfile(np.array([0.0, s, end]), np.array([0.0, 0.0, end - s]))
+            # unit basis profiles (1 m step, unit slope), scaled by each case's draw
+            step = SampledProfile(
+                np.array([0.0, s, s, end]), np.array([0.0, 0.0, 1.0, 1.0]), check_range=False
+            )
+            kink = SampledProfile(
+                np.array([0.0, s, end]), np.array([0.0, 0.0, end - s]), check_range=False
+            )
             for prof in (step, kink):
                 pair = (prof, flat) if side == 0 else (flat, prof)
                 out.append(Rails(*pair, "up", 0.0))

@@ -457,10 +457,10 @@ def test_modes_names_its_frequencies(capsys):
     assert "f_natural" in text and "|lambda|/2pi" in text and "Im(lambda)/2pi" in text
     assert main(["modes", "--json"]) == 0
     rows = json.loads(capsys.readouterr().out)
-    for r in rows:
-        assert r["f_damped_Hz"] <= r["f_natural_Hz"] * (1 + 1e-12)
-        assert r["f_damped_Hz"] == pytest.approx(
-            r["f_natural_Hz"] * np.sqrt(max(0.0, 1 - r["zeta"] ** 2)), rel=1e-6, abs=1e-9
+    for r in rows:  # Mode.as_record: frequencies in Hz
+        assert r["f_damped"] <= r["f_natural"] * (1 + 1e-12)
+        assert r["f_damped"] == pytest.approx(
+            r["f_natural"] * np.sqrt(max(0.0, 1 - r["zeta"] ** 2)), rel=1e-6, abs=1e-9
         )
 
 

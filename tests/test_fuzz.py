@@ -159,7 +159,13 @@ def _check(code, out: str, err: str, folder: Path, wrote: Path | None) -> None:
 
 
 #: Results that are undefined for a record with too few zero crossings (JSON null).
-OPTIONAL = ("iso18738_max_peak_to_peak_m_s2", "iso18738_a95_m_s2")
+# keys that are null where they do not apply (too few zero crossings; a roller mode has no node)
+OPTIONAL = (
+    "iso18738_max_peak_to_peak_m_s2",
+    "iso18738_a95_m_s2",
+    "node_height",
+    "rails",  # null when the rails are the paper's models, not surveyed files
+)
 
 
 def _finite(obj) -> bool:
