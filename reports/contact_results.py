@@ -11,9 +11,10 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+from elevib.reports import vocabulary
 from elevib.reports.io import read_json
 
-MODELS = ("sinusoidal", "triangular", "stepped", "pulsed")
+MODELS = vocabulary.MODELS
 STIFFNESSES = ("table1", "secant", "tangent")
 
 
@@ -104,6 +105,7 @@ def section(data: dict) -> dict:
         else False,
         "paper_higher": all(paper[m] > limits["table1"][m] for m in MODELS),
         "first_loss_mm": min(inside) if inside else None,
+        "distributions": list(vocabulary.DISTRIBUTIONS),
         "hertz": {
             **{k: n[k] for k in ("amplitudes_mm", "pp", "min_contact_N", "liftoffs", "limit_mm")},
             # lift-offs of all four rail models at each amplitude (the table's last column)
