@@ -14,7 +14,7 @@ paper does not give), ``not determined`` (compared elsewhere, e.g. by a simulati
 
 Examples
 --------
->>> numeric(2.03, 2.10).verdict
+>>> numeric(2.0, 2.08).verdict          # 4 %
 'agrees'
 >>> numeric(400.0, 427.3).verdict          # 6.8 %: outside 5 %, inside 15 %
 'close'
