@@ -240,3 +240,18 @@ def test_simulation_modules_do_not_import_sympy():
     )
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_table1_toml_agrees_with_the_transcription():
+    """``sim/data/table1.toml`` (what the code uses) holds the values of Table 1 as the
+    transcription of the paper prints them (``derivation/paper.py``, the one place they stand)."""
+    import tomllib
+    from importlib import resources
+
+    from elevib.derivation.paper import TABLE1
+
+    text = resources.files("elevib.sim.data").joinpath("table1.toml").read_text(encoding="utf-8")
+    toml = {k: v for section in tomllib.loads(text).values() for k, v in section.items()}
+    assert set(TABLE1) <= set(toml), set(TABLE1) - set(toml)
+    for key, q in TABLE1.items():
+        assert toml[key] == pytest.approx(q.value, rel=1e-12), key
