@@ -42,7 +42,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from elevib.sim import _kernels
 from elevib.sim import contact as ct
@@ -604,6 +603,7 @@ def _hermite_dip(tt: np.ndarray, g: np.ndarray, dg: np.ndarray) -> tuple[int, fl
 
 def _piece_solve_ivp(rhs, jac, gap, sigma, x0, tc, tb, t, method, rtol, atol):
     """Integrate ``[tc, tb]`` by ``solve_ivp`` with its terminal event (located at each step)."""
+    from scipy.integrate import solve_ivp  # only here: importing scipy.integrate costs 0.2 s
 
     def event(tt, x):
         return float(gap(tt, x, sigma))
