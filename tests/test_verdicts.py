@@ -68,8 +68,8 @@ def test_trend_ignores_ripple_below_the_noise_floor():
     y = 0.2 + 0.03 * (x - 60) / 90 + 0.001 * np.sin(x)  # ripple ~3 % of the range
     assert curves.trend(y) == "increasing"
     assert curves.trend(y[::-1]) == "decreasing"
-    bumpy = y + 0.01 * np.exp(-(((x - 100) / 3) ** 2)) * 0 + np.where(x > 100, -0.01, 0)
-    assert curves.trend(bumpy) == "non-monotonic"  # a 0.01 drop is a third of the range
+    stepped_down = y + np.where(x > 100, -0.01, 0.0)
+    assert curves.trend(stepped_down) == "non-monotonic"  # a 0.01 drop is a third of the range
 
 
 def test_extrema_by_prominence():
