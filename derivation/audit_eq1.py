@@ -33,7 +33,15 @@ from elevib.derivation.audit_terms import BASIS, Finding, classify, distance, pa
 from elevib.derivation.equations import linear_equations
 from elevib.derivation.model import q, qd, qdd, u, ud
 
-__all__ = ["Eq1Audit", "LineAudit", "audit_eq1", "implied_matrices", "row_findings"]
+__all__ = [
+    "PRINTED_VARIANTS",
+    "Eq1Audit",
+    "LineAudit",
+    "audit_eq1",
+    "implied_matrices",
+    "row_findings",
+    "variant_matrices",
+]
 
 
 @dataclass(frozen=True)
@@ -169,3 +177,35 @@ def implied_matrices(a: Eq1Audit) -> dict[str, sp.Matrix]:
         "Ku": -E.jacobian(u),
         "Cu": -E.jacobian(ud),
     }
+
+
+#: The hypothesis "the paper simulated its printed equations": which rows (by coordinate index,
+#: 0 = x, 1 = theta, 2.. = rollers) come from the printed Eq. (1) in place of the derived ones,
+#: and a description.  :mod:`derivation.codegen` turns each into a numeric kernel
+#: (``sim._kernels.PRINTED``), which :mod:`reports.printed_model` simulates.
+PRINTED_VARIANTS: dict[str, tuple[str, tuple[int, ...]]] = {
+    "literal": ("every row as printed (lines 1-4, 6, 7+8)", (0, 1, 2, 3, 4, 5)),
+    "printed_rollers": ("roller rows as printed: m0 for the roller mass (lines 1-4)", (2, 3, 4, 5)),
+    "printed_theta": ("the theta row as printed (lines 7 + 8 read together)", (1,)),
+    "printed_but_x_inertia": (
+        "every row as printed except the x row's inertia term (line 6 prints m0 x4'' for m0 x'')",
+        (1, 2, 3, 4, 5),
+    ),
+}
+
+
+def variant_matrices(rows: tuple[int, ...], a: Eq1Audit | None = None) -> dict[str, sp.Matrix]:
+    """The derived ``M, R, K, Ku, Cu`` with the given rows replaced by the printed ones.
+
+    ``a``: the audit to read the printed rows from (default: :func:`audit_eq1`).
+    """
+    from elevib.derivation.equations import linear_matrices
+
+    printed = implied_matrices(audit_eq1() if a is None else a)
+    out = {}
+    for name, d in linear_matrices().as_dict().items():
+        m = d.copy()
+        for i in rows:
+            m[i, :] = printed[name][i, :]
+        out[name] = m
+    return out

@@ -429,7 +429,7 @@ def compute_hypotheses(p: Parameters, s: Settings) -> dict:
 
 
 def compute_printed(p: Parameters, s: Settings) -> dict:
-    """The printed-equation variants (:mod:`reports.printed_model`; imports SymPy)."""
+    """The printed-equation variants (:mod:`reports.printed_model`)."""
     from elevib.reports.printed_model import compute_printed as run
 
     return run(p, s)
@@ -537,6 +537,30 @@ def run_target(
 LONG_FIRST = ("nonlinear", "fig14", "hypotheses", "validity", "printed", "fig13", "fig11", "fig9")
 
 
+#: What a target imports lazily (beyond this module's imports): imported once by :func:`main`
+#: before it forks, so that the children inherit the modules instead of each importing them
+#: again (``scipy.signal`` alone costs about 1 s).
+LAZY_IMPORTS = {
+    "fig11": ("elevib.sim.harmonics", "elevib.sim.modal"),
+    "modes": ("elevib.sim.modal",),
+    "frf": ("elevib.sim.modal",),
+    "hypotheses": ("elevib.reports.compute_hypotheses", "scipy.signal"),
+    "printed": ("elevib.reports.printed_model",),
+    "instrument": ("elevib.reports.instrument_results", "scipy.signal"),
+    "validity": ("elevib.reports.compute_contact",),
+    "nonlinear": ("elevib.reports.compute_contact", "scipy.integrate"),
+    "rails": ("elevib.reports.compute_rails",),
+}
+
+
+def _preload(names: list[str]) -> None:
+    """Import what the targets ``names`` import lazily (:data:`LAZY_IMPORTS`)."""
+    import importlib
+
+    for module in dict.fromkeys(m for n in names for m in LAZY_IMPORTS.get(n, ())):
+        importlib.import_module(module)
+
+
 def _run_one(job: tuple[str, Parameters, Path, str | None]) -> Path:
     """:func:`run_target` for one ``(name, parameters, out_dir, params_file)`` (a worker of
     :func:`main`)."""
@@ -567,6 +591,7 @@ def main(argv: list[str] | None = None) -> int:
     names = list(dict.fromkeys(args.names))
     names.sort(key=lambda n: LONG_FIRST.index(n) if n in LONG_FIRST else len(LONG_FIRST))
     jobs = make_jobs() if args.jobs is None else max(1, args.jobs)
+    _preload(names)
     try:
         params = load_parameters(args.params)
         check_report_parameters(params)

@@ -1,48 +1,30 @@
 """The hypothesis "the paper simulated its printed equations": models built from Eq. (1) as printed.
 
 The audit (:func:`derivation.audit_eq1.implied_matrices`) reads the matrices ``M, R, K, Ku, Cu`` off
-the printed lines of Eq. (1).  Each variant below takes some of those printed rows in place of the
-derived ones, is turned into numbers with ``sympy.lambdify`` (nothing typed by hand), and is run
-through the same exact solver and metric as every other case.
+the printed lines of Eq. (1).  Each variant (:data:`derivation.audit_eq1.PRINTED_VARIANTS`) takes
+some of those printed rows in place of the derived ones; :mod:`derivation.codegen` turns it into a
+numeric kernel (``sim._kernels.PRINTED``: nothing typed by hand, and no SymPy at run time), and it
+is run here through the same exact solver and metric as every other case.
 """
 
 from __future__ import annotations
 
 import numpy as np
-import sympy as sp
 
-from elevib.derivation.audit_eq1 import audit_eq1, implied_matrices
-from elevib.derivation.equations import linear_matrices
-from elevib.derivation.model import PARAMETERS
+from elevib.sim import _kernels
 from elevib.sim.params import Parameters
 from elevib.sim.run import EXCITATIONS, LIMIT, Settings, case_inputs, metric
 from elevib.sim.solver import simulate, time_grid
 from elevib.sim.system import LinearSystem
 
-#: Variants: which rows (by coordinate index, 0 = x, 1 = theta, 2.. = rollers) come from the
-#: printed Eq. (1), and a description.
-VARIANTS = {
-    "literal": ("every row as printed (lines 1-4, 6, 7+8)", (0, 1, 2, 3, 4, 5)),
-    "printed_rollers": ("roller rows as printed: m0 for the roller mass (lines 1-4)", (2, 3, 4, 5)),
-    "printed_theta": ("the theta row as printed (lines 7 + 8 read together)", (1,)),
-    "printed_but_x_inertia": (
-        "every row as printed except the x row's inertia term (line 6 prints m0 x4'' for m0 x'')",
-        (1, 2, 3, 4, 5),
-    ),
-}
+#: Variants: id -> (description, rows as printed), as generated from the derivation.
+VARIANTS = _kernels.PRINTED_VARIANTS
 
 
-def variant_matrices(rows: tuple[int, ...]) -> dict[str, sp.Matrix]:
-    """Derived matrices with the given rows replaced by the printed ones."""
-    printed = implied_matrices(audit_eq1())
-    derived = linear_matrices().as_dict()
-    out = {}
-    for name, d in derived.items():
-        m = d.copy()
-        for i in rows:
-            m[i, :] = printed[name][i, :]
-        out[name] = m
-    return out
+def variant_values(vid: str, p: Parameters) -> dict[str, np.ndarray]:
+    """The matrices ``M, R, K, Ku, Cu`` of variant ``vid`` at the parameters ``p`` [SI]."""
+    mats = _kernels.PRINTED[vid](*p.kernel_args())
+    return dict(zip(("M", "R", "K", "Ku", "Cu"), mats, strict=True))
 
 
 def _system(mats: dict[str, np.ndarray]) -> LinearSystem | str:
@@ -68,15 +50,10 @@ def compute_printed(p: Parameters, s: Settings) -> dict:
     thresholds_mm {model: LIMIT / metric per mm} or null}].  The acceleration is taken at the
     centroid (x''), the distribution is unilateral, every other setting is the default.
     """
-    values = p.kernel_args()
     t = time_grid(s.duration, s.fs)
     rows_out = []
     for vid, (label, rows) in VARIANTS.items():
-        mats = {
-            k: np.array(sp.lambdify(PARAMETERS, m, "numpy")(*values), dtype=float)
-            for k, m in variant_matrices(rows).items()
-        }
-        sys_ = _system(mats)
+        sys_ = _system(variant_values(vid, p))
         rec = {"id": vid, "label": label, "rows": list(rows), "thresholds_mm": None}
         if isinstance(sys_, str):
             rec |= {"status": sys_, "stable": None, "max_real_eig": None}

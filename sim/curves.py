@@ -83,23 +83,42 @@ def trend_coverage(x, y, want: str, tol: float = TREND_TOL) -> float:
     """Largest share of the swept range ``x[-1] - x[0]`` over which :func:`trend` gives ``want``.
 
     The noise floor is that of the whole curve (``tol`` of its full range), so a sub-sweep is
-    not judged more strictly than the curve it is part of.
+    not judged more strictly than the curve it is part of.  ``x`` ascends.
+
+    Every sub-sweep ``y[i..j]`` (two samples or more, range above zero) is judged by the rules
+    of :func:`trend`, with the quantities :func:`trend` computes, as running maxima and minima
+    from each start ``i`` (one pass of numpy per start, not a call per segment: the same numbers,
+    O(n^2) work in numpy instead of O(n^3) in Python).
     """
+    if want not in TRENDS:
+        raise ValueError(f"want = {want!r}: must be one of {', '.join(TRENDS)}")
     x = np.asarray(x, dtype=float)
     y = np.asarray(y, dtype=float)
     floor = tol * _range(y)
     best = 0.0
     for i in range(y.size - 1):
-        for j in range(y.size - 1, i, -1):
-            if x[j] - x[i] <= best:
-                break
-            seg = y[i : j + 1]
-            sub_range = _range(seg)
-            if sub_range == 0.0:
-                continue
-            if trend(seg, tol=floor / sub_range) == want:
-                best = float(x[j] - x[i])
-                break
+        s = y[i:]
+        hi = np.maximum.accumulate(s)
+        lo = np.minimum.accumulate(s)
+        sub_range = hi - lo  # _range(y[i : j + 1]) for every j >= i
+        fall_after_rise = np.maximum.accumulate(hi - s)
+        rise_after_fall = np.maximum.accumulate(s - lo)
+        level = np.maximum(np.maximum.accumulate(np.abs(s)), 1e-300)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            threshold = (floor / sub_range) * sub_range  # trend(seg, tol=floor / sub_range)
+        flat = sub_range <= FLAT_TOL * level
+        inc = ~flat & (s > s[0]) & (fall_after_rise <= threshold)
+        dec = ~flat & ~inc & (s < s[0]) & (rise_after_fall <= threshold)
+        judged = {
+            "increasing": inc,
+            "decreasing": dec,
+            "flat": flat,
+            "non-monotonic": ~flat & ~inc & ~dec,
+        }[want]
+        ok = judged & (sub_range != 0.0)
+        ok[0] = False  # a segment has two samples at least
+        if ok.any():
+            best = max(best, float(np.max(x[i:][ok] - x[i])))
     return best / float(x[-1] - x[0])
 
 

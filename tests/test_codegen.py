@@ -62,3 +62,34 @@ def test_generated_functions_document_argument_order():
     pos = [doc.index(f"    {n} : ") for n in names]
     assert pos == sorted(pos)
     assert _kernels.PARAMETER_NAMES == tuple(names[:-1])
+
+
+def test_printed_variant_kernels_match_the_audit():
+    """Each printed-equation kernel evaluates the audit's matrices (derived rows replaced by the
+    rows Eq. (1) prints), and the variants differ from the derived model where they should."""
+    from elevib.derivation.audit_eq1 import PRINTED_VARIANTS, audit_eq1, variant_matrices
+    from elevib.sim import _kernels
+
+    assert _kernels.PRINTED_VARIANTS == PRINTED_VARIANTS
+    vals = np.random.default_rng(7).uniform(0.2, 5.0, size=9)
+    subs = dict(zip(PARAMETERS, vals, strict=True))
+    derived = _kernels.linear_matrices(*vals)
+    audit = audit_eq1()
+    for vid, (_label, rows) in PRINTED_VARIANTS.items():
+        got = _kernels.PRINTED[vid](*vals)
+        want = variant_matrices(rows, audit)
+        for g, w in zip(got, want.values(), strict=True):
+            np.testing.assert_allclose(g, np.array(w.subs(subs), dtype=float), rtol=1e-13)
+        kept = [i for i in range(6) if i not in rows]
+        for g, d in zip(got, derived, strict=True):  # rows not taken from the paper are derived
+            np.testing.assert_array_equal(g[kept], d[kept])
+    # the literal variant reads the x row's inertia as printed (m0 x4''): M differs in row 0
+    assert not np.allclose(_kernels.PRINTED["literal"](*vals)[0][0], derived[0][0])
+
+
+def test_the_printed_target_does_not_import_sympy():
+    code = (
+        "import sys, elevib.reports.printed_model; "
+        "assert 'sympy' not in sys.modules, 'sympy imported'"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True, cwd=Path(__file__).parents[1])

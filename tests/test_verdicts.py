@@ -101,6 +101,42 @@ def test_trend_coverage_is_a_share(ys):
             assert c == pytest.approx(1.0)
 
 
+def _coverage_by_segments(x, y, want, tol=curves.TREND_TOL):
+    """trend_coverage the slow way: trend() of every sub-sweep (an independent reference)."""
+    floor = tol * (max(y) - min(y))
+    best = 0.0
+    for i in range(len(y) - 1):
+        for j in range(i + 1, len(y)):
+            seg = np.asarray(y[i : j + 1], dtype=float)
+            sub = float(seg.max() - seg.min())
+            if sub != 0.0 and curves.trend(seg, tol=floor / sub) == want:
+                best = max(best, x[j] - x[i])
+    return best / (x[-1] - x[0])
+
+
+@settings(max_examples=80, deadline=None)
+@given(
+    st.lists(
+        st.sampled_from([0.0, 0.1, 0.5, 1.0, -0.3, 2.0]) | st.floats(-10, 10),
+        min_size=2,
+        max_size=30,
+    ),
+    st.lists(st.floats(0.01, 3.0), min_size=30, max_size=30),
+    st.sampled_from(curves.TRENDS),
+)
+def test_trend_coverage_equals_the_segment_by_segment_rule(ys, steps, want):
+    y = np.asarray(ys)
+    x = np.concatenate([[0.0], np.cumsum(steps[: y.size - 1])])
+    assert curves.trend_coverage(x, y, want) == pytest.approx(
+        _coverage_by_segments(x, y, want), rel=1e-15, abs=0.0
+    )
+
+
+def test_trend_coverage_names_a_bad_trend():
+    with pytest.raises(ValueError, match="want = 'up'"):
+        curves.trend_coverage([0.0, 1.0], [0.0, 1.0], "up")
+
+
 # --- the report -------------------------------------------------------------------------------
 
 
