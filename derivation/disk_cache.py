@@ -35,7 +35,7 @@ ENV = "ELEVIB_DERIVATION_CACHE"
 
 R = TypeVar("R")
 
-__all__ = ["ENV", "on_disk", "source_key"]
+__all__ = ["ENV", "cached", "on_disk", "source_key"]
 
 
 @functools.cache
@@ -46,6 +46,41 @@ def source_key() -> str:
     for f in sorted(Path(__file__).resolve().parent.glob("*.py")):
         h.update(f.name.encode() + b"\0" + f.read_bytes() + b"\0")
     return h.hexdigest()[:20]
+
+
+def cached(func: Callable[..., R]) -> Callable[..., R]:
+    """:func:`functools.cache` keyed by the arguments as bound, defaults filled in.
+
+    ``functools.cache`` keys by the call as written, so ``linear_matrices()`` and
+    ``linear_matrices("lagrange")`` would derive the same matrices twice (about 0.6 s each); here
+    both are one entry.  The arguments must be hashable.
+
+    Examples
+    --------
+    >>> calls = []
+    >>> @cached
+    ... def f(a, b=2):
+    ...     calls.append(a)
+    ...     return a + b
+    >>> f(1), f(1, 2), f(a=1, b=2), len(calls)
+    (3, 3, 3, 1)
+    """
+    signature = inspect.signature(func)
+    store: dict = {}
+
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        bound = signature.bind(*args, **kwargs)
+        bound.apply_defaults()
+        key = tuple(bound.arguments.items())
+        try:
+            return store[key]
+        except KeyError:
+            value = store[key] = func(*args, **kwargs)
+            return value
+
+    wrapper.cache_clear = store.clear  # type: ignore[attr-defined]
+    return wrapper
 
 
 def on_disk(func: Callable[[], R]) -> Callable[..., R]:

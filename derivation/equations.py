@@ -20,7 +20,7 @@ from functools import cache
 
 import sympy as sp
 
-from elevib.derivation.disk_cache import on_disk
+from elevib.derivation.disk_cache import cached, on_disk
 from elevib.derivation.model import (
     Model,
     build_model,
@@ -93,7 +93,7 @@ def energies(model: Model | None = None) -> Energies:
     return Energies(sp.expand(T), V, D)
 
 
-@cache
+@cached
 @on_disk
 def lagrange_equations(model: Model | None = None) -> tuple[sp.Expr, ...]:
     """Lagrange's equations with Rayleigh dissipation, one per coordinate, in plain symbols.
@@ -119,7 +119,7 @@ def lagrange_equations(model: Model | None = None) -> tuple[sp.Expr, ...]:
     return tuple(eqs)
 
 
-@cache
+@cached
 @on_disk
 def dalembert_equations(model: Model | None = None) -> tuple[sp.Expr, ...]:
     """Force and moment balances of each body (D'Alembert), in plain symbols.
@@ -175,7 +175,7 @@ def linearize(eqs: tuple[sp.Expr, ...], model: Model | None = None) -> LinearMod
     return LinearModel(M=jac(qdd_), R=jac(qd_), K=jac(q_), Ku=-jac(u_), Cu=-jac(ud_))
 
 
-@cache
+@cached
 @on_disk
 def linear_matrices(method: str = "lagrange", model: Model | None = None) -> LinearModel:
     """The matrices of Eq. (2) from one of the two derivations.
@@ -218,7 +218,7 @@ class DerivationsAgreement:
         return all(self.nonlinear) and all(self.matrices.values())
 
 
-@cache
+@cached
 @on_disk
 def lagrange_equals_dalembert() -> DerivationsAgreement:
     """Prove that Lagrange (energies) and D'Alembert (forces, ``r x F``) give the same model.

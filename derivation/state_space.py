@@ -21,11 +21,10 @@ every acceleration output is free of ``u'`` because the rail acts on the rollers
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cache
 
 import sympy as sp
 
-from elevib.derivation.disk_cache import on_disk
+from elevib.derivation.disk_cache import cached, on_disk
 from elevib.derivation.equations import linear_matrices
 from elevib.derivation.model import COORDINATE_NAMES, INPUT_NAMES, c1, h, k1, q, qd, u, ud
 
@@ -73,7 +72,7 @@ def output_expressions() -> sp.Matrix:
     return sp.Matrix([*q, *qd, qdd[0], qdd[1], qdd[0] - h * qdd[1], *contact])
 
 
-@cache
+@cached
 @on_disk
 def state_space() -> StateSpace:
     """Build the symbolic state-space model from the Lagrange matrices."""
