@@ -180,14 +180,18 @@ DATA_CODE  := $(SIM) $(wildcard reports/compute*.py) reports/printed_model.py \
 # it did not touch, despite .DELETE_ON_ERROR's "if it has changed"); every file is written
 # atomically (temporary file + rename), so a failed run keeps the previous ones instead.
 .PRECIOUS: $(DATA) $(FIGS) $(FIGS:.png=.svg)
-DATA_GROUP := $(filter-out rails,$(DATA_NAMES))
-$(DATA_GROUP:%=$(OUT)/data/%.json) &: $(DATA_CODE) $(PARAMS_STAMP) | $(STAMP)
-	$(DERIVED) $(PY) -m elevib.reports.compute $(DATA_GROUP) $(PARAMS_ARG) --out $(OUT)
-
-# The user's rails in a process of their own, so that editing a survey file recomputes them
-# and nothing else.
+# The user's rails (a [rails] table naming survey or PSD files) are computed in a process of
+# their own, so that editing a survey file recomputes them and nothing else; without rail files
+# there is nothing to edit, and rails.json is one more member of the group (one start-up less).
+ifeq ($(RAILS_KEY),none)
+  DATA_GROUP := $(DATA_NAMES)
+else
+  DATA_GROUP := $(filter-out rails,$(DATA_NAMES))
 $(OUT)/data/rails.json: $(DATA_CODE) $(PARAMS_STAMP) $(RAILS_STAMP) | $(STAMP)
 	$(PY) -m elevib.reports.compute rails $(PARAMS_ARG) --out $(OUT)
+endif
+$(DATA_GROUP:%=$(OUT)/data/%.json) &: $(DATA_CODE) $(PARAMS_STAMP) | $(STAMP)
+	$(DERIVED) $(PY) -m elevib.reports.compute $(DATA_GROUP) $(PARAMS_ARG) --out $(OUT)
 
 $(RAILS_STAMP):
 	@echo '$(RAILS_KEY)' > $@

@@ -43,6 +43,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from elevib.sim import weighting as _weighting
 from elevib.sim.batch import Basis, modal_plan, simulate_batch
 from elevib.sim.excitation import PiecewiseLinear, SampledProfile
 from elevib.sim.metrics import gbt10058_limit
@@ -301,8 +302,27 @@ def psd_responses(study: Study, phi: np.ndarray) -> np.ndarray:
     return simulate_batch(plan, inputs, t, x0=np.array(x0))
 
 
-def _reducer(study: Study):
+@lru_cache(maxsize=8)
+def weighted_basis(study: Study) -> Basis:
+    """The basis responses of :func:`study_basis` weighted as the study's settings say.
+
+    The weighting (:func:`sim.weighting.apply`: interpolation, a causal filter from rest,
+    decimation) is linear and time-invariant on the whole record, so the weighted response of a
+    combination ``c @ y`` is ``c @ weighted(y)`` to round-off: one filter run per basis input
+    instead of one per case.
+    """
+    basis, s = study_basis(study), study.settings
+    if s.weighting == "none":
+        return basis
+    w = {"wd": _weighting.WD}[s.weighting]  # the weightings sim.run.metric applies
+    return Basis(np.array([_weighting.apply(y, s.fs, w) for y in basis.y]))
+
+
+def _reducer(study: Study, weighted: bool = False):
+    """The metric of each row of a block of responses; ``weighted``: they are weighted already."""
     s = study.settings
+    if weighted:
+        s = s.replace(weighting="none")
     if s.metric == "literal" and s.weighting == "none":
         skip = int(round(s.skip * s.fs))
         return lambda y: y[:, skip:].max(axis=1) - y[:, skip:].min(axis=1)
@@ -325,7 +345,7 @@ def run_batch(study: Study, b: int) -> np.ndarray:
         return np.concatenate(out)
     if s.metric == "literal" and s.weighting == "none":
         return basis.peak_to_peak(c, skip=int(round(s.skip * s.fs)))
-    return basis.reduce(c, _reducer(study))
+    return weighted_basis(study).reduce(c, _reducer(study, weighted=True))
 
 
 def task(study: Study, b: int) -> tuple[int, np.ndarray]:

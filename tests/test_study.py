@@ -55,6 +55,24 @@ def test_each_case_equals_its_rail_simulated_directly(state):
         assert got[i] == pytest.approx(metric(y, s), rel=1e-9)
 
 
+@pytest.mark.parametrize("reading", ["iso_max", "a95"])
+def test_a_weighted_study_equals_each_case_weighted_and_read_directly(reading):
+    """The weighted basis (one Wd run per basis input) gives each case's reading of its own
+    weighted response: Wd is linear and time-invariant on the record."""
+    s = S.replace(duration=6.0, metric=reading, weighting="wd")
+    study = Study(P, s, SPEC, cases=6, seed=5, batch=6)
+    got = run_batch(study, 0)
+    c = random_coefficients(study, 0).reshape(6, 2, -1, 2)
+    joints = study.joints()
+    end = study.params.v0 * s.duration + study.params.L + 1.0
+    for i in range(6):
+        left = _rail(joints, c[i, 0, :, 0], c[i, 0, :, 1], end)
+        right = _rail(joints, c[i, 1, :, 0], c[i, 1, :, 1], end)
+        rails = Rails(left, right, "up", 0.0)
+        y = response(study.params, settings=s, inputs=case_inputs(rails, study.params, s))["a_h"]
+        assert got[i] == pytest.approx(metric(y, s), rel=1e-8)
+
+
 def test_seeds_batches_and_tolerances():
     study = Study(P, S, SPEC, cases=7, seed=11, batch=3)
     assert study.n_batches == 3 and [study.batch_size(b) for b in range(3)] == [3, 3, 1]
