@@ -41,7 +41,7 @@ endif
 # report is asked for) only when it changes: a folder given as OUT=... is rebuilt when PARAMS
 # names other contents, and `make -n` stays quiet when nothing changed.
 PARAMS_STAMP := $(OUT).params
-ifneq ($(filter report check-html readme-figure build/% $(OUT)/%,$(MAKECMDGOALS)),)
+ifneq ($(filter report studies check-html readme-figure build/% $(OUT)/%,$(MAKECMDGOALS)),)
   _STAMPED := $(shell mkdir -p '$(subst ','\'',$(dir $(OUT)))' && \
     { test "$$(cat '$(subst ','\'',$(PARAMS_STAMP))' 2>/dev/null)" = '$(PARAMS_KEY)' || \
       echo '$(PARAMS_KEY)' > '$(subst ','\'',$(PARAMS_STAMP))'; })
@@ -51,7 +51,7 @@ endif
 # data depend on it, so editing a survey file rebuilds the rails section (and only it).
 RAILS_STAMP := $(OUT).rails
 RAILS_KEY = $(if $(strip $(PARAMS)),$(shell $(PYTHON) reports/rail_key.py $(PARAMS_Q)),none)
-ifneq ($(filter report check-html readme-figure build/% $(OUT)/%,$(MAKECMDGOALS)),)
+ifneq ($(filter report studies check-html readme-figure build/% $(OUT)/%,$(MAKECMDGOALS)),)
   _RAILED := $(shell k='$(RAILS_KEY)'; \
     test "$$(cat '$(subst ','\'',$(RAILS_STAMP))' 2>/dev/null)" = "$$k" || \
       echo "$$k" > '$(subst ','\'',$(RAILS_STAMP))')
@@ -78,7 +78,7 @@ FIG_DATA   := $(filter-out $(OUT)/data/table1.json $(OUT)/data/hypotheses.json \
 
 # ---- make help ------------------------------------------------------------------------------
 .PHONY: help venv lock lock-course course-venv course test lint audit codegen report \
-        report-dir model export bench check-html readme-figure clean
+        report-dir model export bench check-html readme-figure studies clean
 
 help: ## List the targets
 	@echo "elevib - make targets (PARAMS=file.toml builds the report for your own elevator)"
@@ -220,6 +220,25 @@ $(FIGS) $(FIGS:.png=.svg) &: $(FIG_DATA) $(FIG_CODE) | $(STAMP)
 $(OUT)/report.md $(OUT)/report.html &: $(OUT)/results.json $(FIGS) $(TEMPLATES) \
                                        reports/render.py | $(STAMP)
 	$(PY) -m elevib.reports.render --results $(OUT)/results.json --out $(OUT) --cache build/cache/jinja
+
+# ---- design studies of the car: a page of its own next to the report -------------------------
+# Tolerance Monte Carlo, allowable joint step against speed, three design maps, each by
+# `elevib study` into $(OUT)/studies/<id>/ (its JSON, CSV, figures); the page prints each command.
+STUDIES_DIR  := $(OUT)/studies
+STUDIES_PAGE := $(OUT)/studies.md $(OUT)/studies.html
+
+studies: $(STUDIES_PAGE) ## Design studies of the car (tolerances, allowable step, maps) -> studies.html
+	@echo "studies: $(OUT)/studies.html and $(OUT)/studies.md"
+
+$(STUDIES_DIR)/studies.json: $(SIM) reports/studies.py reports/cmd_study.py reports/cmd_map.py \
+                             reports/cli.py reports/figure_style.py reports/figures_maps.py \
+                             reports/io.py $(PARAMS_STAMP) | $(STAMP)
+	$(PY) -m elevib.reports.studies compute --out $(STUDIES_DIR) $(PARAMS_ARG)
+
+$(STUDIES_PAGE) &: $(STUDIES_DIR)/studies.json templates/_studies.j2 templates/studies.md.j2 \
+                   templates/studies.html.j2 templates/_md.j2 templates/_html.j2 \
+                   templates/_style.j2 reports/studies.py reports/render.py | $(STAMP)
+	$(PY) -m elevib.reports.studies render --data $(STUDIES_DIR)/studies.json --out $(OUT)
 
 report-dir: ## Print the folder `make report` builds into (with PARAMS=...: name + hash)
 	@echo '$(subst ','\'',$(OUT))'

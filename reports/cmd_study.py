@@ -158,6 +158,7 @@ def _allowable_figure(r: dict, stem: Path) -> None:
     import matplotlib
 
     from elevib.reports import figure_style as fg
+    from elevib.reports.vocabulary import reading_label
 
     with matplotlib.rc_context(fg.STYLE):
         fig = fg._figure()
@@ -168,9 +169,11 @@ def _allowable_figure(r: dict, stem: Path) -> None:
         ax.plot(r["speed_m_s"], r["allowable_step_mm"], "o-", label="allowable joint step")
         ax.set_xlabel("running velocity v0 [m/s]")
         ax.set_ylabel("joint-step tolerance ± [mm]")
+        reading = reading_label(r["metric"], r["weighting"])
         ax.set_title(
-            f"P(max peak-to-peak > {r['limit_m_s2']:.2f} m/s²) ≤ {r['risk']:g}, "
-            f"{r['cases_per_speed']} random rails per speed"
+            f"P({reading} > {r['limit_m_s2']:.2f} m/s²) ≤ {r['risk']:g}\n"
+            f"{r['cases_per_speed']} random rails per speed",
+            fontsize="medium",
         )
         ax.set_ylim(bottom=0)
         ax.legend(loc="best")

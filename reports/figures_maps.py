@@ -35,6 +35,7 @@ def map_figure(data: dict):
     from matplotlib.ticker import MaxNLocator
 
     from elevib.reports import figure_style as fg
+    from elevib.reports.vocabulary import reading_label
 
     xs = np.asarray(data["x"]["values"], dtype=float)
     ys = np.asarray(data["y"]["values"], dtype=float)
@@ -43,10 +44,15 @@ def map_figure(data: dict):
     with matplotlib.rc_context(fg.STYLE):
         fig = fg._figure()
         ax = fig.add_subplot()
+        c = data["case"]
         lo, hi = float(z.min()), float(z.max())
         levels = MaxNLocator(14).tick_values(lo, hi) if hi > lo else [lo - 1e-9, lo + 1e-9]
         cs = ax.contourf(xs, ys, z, levels=levels, cmap="viridis", extend="both")
-        fig.colorbar(cs, ax=ax, label=f"{data['case']['metric']} peak-to-peak [m/s²]")
+        fig.colorbar(
+            cs,
+            ax=ax,
+            label=reading_label(c["metric"], c["weighting"], short=True) + " [m/s²]",
+        )
         handles, labels = [], []
         if lo < limit < hi:
             ax.contourf(xs, ys, z, levels=[lo, limit], colors="none", hatches=["//"])
@@ -83,12 +89,13 @@ def map_figure(data: dict):
             labels.append(f"{car['name']}: {car['metric_m_s2']:.3f} m/s²")
         ax.set_xlabel(_label(data["x"]))
         ax.set_ylabel(_label(data["y"]))
-        c = data["case"]
+        swept = {data["x"]["name"], data["y"]["name"]}  # what the axes vary is not fixed
+        fixed = [f"{c['excitation']} rail, {c['distribution']}"]
+        fixed += [f"H = {c['amplitude_mm']:g} mm"] if "amplitude" not in swept else []
+        fixed += [f"v0 = {c['velocity_m_s']:g} m/s"] if "velocity" not in swept else []
+        fixed += [f"{c['duration_s']:g} s at {c['fs_Hz']:g} Hz"]
         ax.set_title(
-            f"{c['excitation']} rail, {c['distribution']}, H = {c['amplitude_mm']:g} mm, "
-            f"v0 = {c['velocity_m_s']:g} m/s, {c['duration_s']:g} s at {c['fs_Hz']:g} Hz\n"
-            f"the other parameters: {data['car']['name']}",
-            fontsize=8,
+            ", ".join(fixed) + f"\nthe other parameters: {data['car']['name']}", fontsize=8
         )
         ax.legend(handles, labels, loc="best", fontsize=7, framealpha=0.8)
         fg._freeze_layout(fig)

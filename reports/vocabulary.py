@@ -212,6 +212,26 @@ DATA_NAMES = (
     "rails",
 )
 
+#: The readings of a record (``Settings.metric``), as a figure or table names them.
+READINGS = {
+    "literal": "literal peak-to-peak (max - min)",
+    "iso_max": "maximum peak-to-peak (ISO 18738)",
+    "a95": "A95 peak-to-peak (ISO 18738)",
+}
+
+
+#: The same, short (a colour bar's label).
+READINGS_SHORT = {"literal": "literal max - min", "iso_max": "ISO max pk-pk", "a95": "ISO A95"}
+
+
+def reading_label(metric: str, weighting: str = "none", short: bool = False) -> str:
+    """The name of a reading: ``reading_label("iso_max", "wd")`` ->
+    ``'maximum peak-to-peak (ISO 18738), Wd-weighted'``; ``short``: ``'ISO max pk-pk, Wd'``."""
+    if short:
+        return READINGS_SHORT[metric] + (", Wd" if weighting == "wd" else "")
+    return READINGS[metric] + (", Wd-weighted" if weighting == "wd" else "")
+
+
 #: The report's sections: (anchor, heading).
 SECTIONS = (
     ("summary", "1. Summary"),
@@ -254,6 +274,9 @@ def as_record() -> dict:
 
 __all__ = [
     "DATA_NAMES",
+    "READINGS",
+    "READINGS_SHORT",
+    "reading_label",
     "DISTRIBUTIONS",
     "FIGURES",
     "FIGURES_BY_NAME",

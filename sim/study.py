@@ -433,6 +433,8 @@ def allowable_step(
         "tolerances_mm": tol,
         "exceed_probability": curves,
         "risk": risk,
+        "metric": settings.metric,
+        "weighting": settings.weighting,
         "limit_m_s2": limit,
         "cases_per_speed": cases,
         "seed": seed,
