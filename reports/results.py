@@ -262,13 +262,13 @@ def _display_units(row: dict) -> dict:
 
 
 def _audit_records(audit_dir: Path) -> dict:
-    import pandas as pd
+    import csv
 
     out = {}
     for name in ("equations", "claims"):
         f = audit_dir / f"audit_{name}.csv"
-        df = pd.read_csv(f, keep_default_na=False, dtype=str)
-        out[name] = df.to_dict(orient="records")
+        with f.open(newline="", encoding="utf-8") as fh:  # every cell a string, as written
+            out[name] = list(csv.DictReader(fh))
     out["claims"] = [_display_units(row) for row in out["claims"]]
     summary = {}
     for name, recs in out.items():
