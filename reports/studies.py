@@ -159,6 +159,7 @@ def compute(
     """Run the studies of :func:`plan` into ``out`` and write ``out/studies.json``."""
     from elevib.reports.cli import main as elevib
     from elevib.sim.params import load_parameters
+    from elevib.sim.run import Settings
 
     out = Path(out)
     params = load_parameters(params_file)
@@ -176,7 +177,9 @@ def compute(
         "step_mm": STEP_MM,
         "seed": SEED,
         "scale": scale,
-        "duration_s": duration,
+        "duration_s": Settings().duration if duration is None else duration,
+        "default_duration_s": Settings().duration,
+        "reduced": scale != 1 or duration is not None,
     }
     return write_json(
         out / "studies.json", {"meta": meta, "studies": {s["id"]: s for s in studies}}
