@@ -324,8 +324,9 @@ def _add_rows(target: np.ndarray, rows: np.ndarray, values: np.ndarray) -> None:
     target[rows[start]] += np.add.reduceat(values, start, axis=0)
 
 
-def _block_chunk(plans, inputs, t, x0, L: int) -> np.ndarray:
-    """Responses ``(B, N)`` of one chunk of cases by the block method."""
+def _block_chunk(plans, inputs, t, x0, L: int, extremes: int | None = None) -> np.ndarray:
+    """Responses ``(B, N)`` of one chunk of cases by the block method; with ``extremes``, only
+    their max and min from that sample on, ``(B, 2)`` (see :func:`block_responses`)."""
     B, N = len(plans), t.size
     nb = -(-N // L)
     sp = _stack_plans(plans)
@@ -392,26 +393,45 @@ def _block_chunk(plans, inputs, t, x0, L: int) -> np.ndarray:
     seg = np.einsum("mn,mln->ml", eps, tab[cases[:, None], :, lagidx]).real
     _add_rows(Y.reshape(nb * B, L), rows, seg)
     _add_rows(g.reshape(nb * B, n), rows, eps * np.exp(lam[cases] * (h * (L - ps))[:, None]))
-    # The scan over blocks: X_0 = 0, X_b+1 = a^L X_b + g_b.
+    # The scan over blocks: X_0 = 0, X_b+1 = a^L X_b + g_b, block-major (nb, B, n): each step
+    # reads and writes contiguous rows.
     aL = np.exp(lam * (h * L))
-    X = np.empty((B, nb, n), complex)
-    X[:, 0] = 0.0
-    acc = np.zeros((B, n), complex)
+    G = np.ascontiguousarray(g)
+    X = np.empty((nb, B, n), complex)
+    X[0] = 0.0
     for b in range(1, nb):
-        acc *= aL
-        acc += g[b - 1]
-        X[:, b] = acc
-    # y = Re(a^i X_b) + in-block part, as (B, nb, L); X.view(float): Re, Im side by side.
+        np.multiply(X[b - 1], aL, out=X[b])
+        X[b] += G[b - 1]
+    # y = Re(a^i X_b) + in-block part, added into Y (nb, B, L); X.view(float): Re, Im side by side.
+    Xf = X.view(float)  # (nb, B, 2 n)
     if shared_s:
-        y = (X.view(float).reshape(B * nb, 2 * n) @ out[0]).reshape(B, nb, L)
+        Y += (Xf.reshape(nb * B, 2 * n) @ out[0]).reshape(nb, B, L)
     else:
-        y = np.matmul(X.view(float), out)
-    y += Y.transpose(1, 0, 2)
-    y = y.reshape(B, nb * L)[:, :N]
-    if np.any(sp["e"]):
         for i in range(B):
-            y[i] += sp["e"][i] @ inputs[0 if shared_u else i].slope
-    return y
+            Y[:, i] += Xf[:, i] @ out[i]
+    if np.any(sp["e"]):  # the feedthrough of the inputs' slopes, E u'
+        pad = np.zeros(nb * L)
+        for i in range(B):
+            pad[:N] = sp["e"][i] @ inputs[0 if shared_u else i].slope
+            Y[:, i] += pad.reshape(nb, L)
+    if extremes is not None:
+        return _extremes(Y, N, extremes, L)
+    return np.ascontiguousarray(Y.transpose(1, 0, 2)).reshape(B, nb * L)[:, :N]
+
+
+def _extremes(Y: np.ndarray, N: int, start: int, L: int) -> np.ndarray:
+    """``(B, 2)``: the max and min over samples ``start .. N - 1`` of each case of the
+    block-major responses ``Y`` (nb, B, L) (sample ``j`` at ``Y[j // L, :, j % L]``)."""
+    b0, i0 = divmod(start, L)
+    b1, i1 = divmod(N - 1, L)
+    parts = [Y[b0, :, i0 : i1 + 1]] if b0 == b1 else [Y[b0, :, i0:], Y[b1, :, : i1 + 1]]
+    mx = [p.max(axis=1) for p in parts]
+    mn = [p.min(axis=1) for p in parts]
+    if b1 > b0 + 1:
+        mid = Y[b0 + 1 : b1]
+        mx.append(mid.max(axis=0).max(axis=1))
+        mn.append(mid.min(axis=0).min(axis=1))
+    return np.stack((np.maximum.reduce(mx), np.minimum.reduce(mn)), axis=1)
 
 
 def block_responses(
@@ -423,6 +443,7 @@ def block_responses(
     reduce: Callable[[np.ndarray], np.ndarray] | None = None,
     block: int = BLOCK,
     chunk: int = BLOCK_CHUNK,
+    extremes: int | None = None,
 ) -> np.ndarray:
     """Exact responses of many cases (systems and/or inputs), the recurrences as GEMMs.
 
@@ -445,11 +466,15 @@ def block_responses(
         Applied to each chunk of responses ``(b, N)``; the results are stacked.
     block, chunk : int
         Samples per block and cases per chunk.
+    extremes : int, optional
+        Return only the max and min of each response over samples ``extremes .. N - 1``,
+        ``(B, 2)``, taken block by block where the responses are formed (no ``(B, N)`` array
+        is made; the numbers are those of the full responses).  Not with ``reduce``.
 
     Returns
     -------
     ndarray
-        ``(B, N)`` responses, or the stacked results of ``reduce``.
+        ``(B, N)`` responses, the stacked results of ``reduce``, or ``(B, 2)`` extremes.
 
     Examples
     --------
@@ -476,6 +501,16 @@ def block_responses(
         raise ValueError(f"{len(sys_list)} systems but {len(u_list)} inputs")
     if block < 2:
         raise ValueError(f"block = {block}: must be >= 2")
+    if extremes is not None:
+        if reduce is not None:
+            raise ValueError("give reduce or extremes, not both")
+        if not 0 <= extremes < t.size:
+            raise ValueError(f"extremes = {extremes}: must be in [0, {t.size - 1}]")
+        start = int(extremes)
+
+        def reduce(y: np.ndarray) -> np.ndarray:  # the fallback's: the same numbers, row by row
+            return np.stack((y[:, start:].max(axis=1), y[:, start:].min(axis=1)), axis=1)
+
     raw = [s for s in sys_list if isinstance(s, LinearSystem)]
     if raw:
         fill_modal_forms(raw)
@@ -503,8 +538,10 @@ def block_responses(
         j = min(i + chunk, B)
         ps = plans * (j - i) if one_s else plans[i:j]
         us = u_list if one_u else u_list[i:j]
-        y = _block_chunk(ps, us, t, None if x0 is None else x0[i:j], block)
-        out.append(y if reduce is None else np.asarray(reduce(y)))
+        y = _block_chunk(ps, us, t, None if x0 is None else x0[i:j], block, extremes)
+        out.append(y if reduce is None or extremes is not None else np.asarray(reduce(y)))
     if not out:
+        if extremes is not None:
+            return np.zeros((0, 2))
         return np.zeros((0, t.size)) if reduce is None else np.zeros(0)
     return np.concatenate(out, axis=0)

@@ -165,12 +165,12 @@ def _metrics(
         x0 = [
             initial_state(s_, u, p, excitation, settings) for p, s_ in zip(ps, systems, strict=True)
         ]
-        return block_responses(systems, sampled, t, x0=np.array(x0), reduce=rows)
+        return _block_metrics(systems, sampled, t, np.array(x0), settings)
     out = []
     for i in range(0, len(ps), RAIL_CHUNK):
         part, sys_part = ps[i : i + RAIL_CHUNK], systems[i : i + RAIL_CHUNK]
         inputs, x0 = _point_inputs(part, sys_part, excitation, distribution, amplitude, settings)
-        out.append(block_responses(shared or sys_part, inputs, t, x0=x0, reduce=rows))
+        out.append(_block_metrics(shared or sys_part, inputs, t, x0, settings))
     return np.concatenate(out)
 
 
@@ -199,6 +199,18 @@ def _point_inputs(ps, systems, excitation, distribution, amplitude, settings):
     )
     x0 = [start_state(s_, u.plus[:, 0], settings) for s_, u in zip(systems, inputs, strict=True)]
     return inputs, np.array(x0)
+
+
+def _block_metrics(systems, inputs, t: np.ndarray, x0: np.ndarray, settings: Settings):
+    """:func:`metric` of each case of :func:`block_responses`; the literal one (max - min) from
+    the engine's extremes, taken where it forms the responses (no ``(B, N)`` array)."""
+    start = int(round(settings.skip * settings.fs))
+    if settings.metric == "literal" and settings.weighting == "none" and start < t.size:
+        ext = block_responses(systems, inputs, t, x0=x0, extremes=start)
+        ptp = ext[:, 0] - ext[:, 1]  # peak_to_peak_literal of each case
+        if np.all(np.isfinite(ptp)):  # else a case holds a nan or an inf: metric() says so
+            return ptp
+    return block_responses(systems, inputs, t, x0=x0, reduce=lambda y: _metric_rows(y, settings))
 
 
 def _metric_rows(y: np.ndarray, settings: Settings) -> np.ndarray:

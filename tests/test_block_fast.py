@@ -1,0 +1,74 @@
+"""The block engine's fast paths (extremes taken where the responses are formed, ...) give the
+numbers of its full responses."""
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from elevib.sim.block import block_responses
+from elevib.sim.params import load_parameters
+from elevib.sim.run import EXCITATIONS, Settings, case_inputs, case_system, initial_state
+from elevib.sim.solver import time_grid
+
+S = Settings(duration=1.5, fs=400.0)
+T = time_grid(S.duration, S.fs)
+P = load_parameters()
+
+
+def _case(v0, k2, L, ex, dist, state):
+    s = S.replace(initial_state=state)
+    p = P.replace(v0=v0, k2=k2 * 1e3).with_spacing(L)
+    sys_ = case_system(p, s)
+    u, sampled = case_inputs(p, ex, dist, 1e-3, s)
+    return sys_, sampled, initial_state(sys_, u, p, ex, s)
+
+
+def _row_extremes(y, start):
+    return np.stack((y[:, start:].max(axis=1), y[:, start:].min(axis=1)), axis=1)
+
+
+case = st.tuples(
+    st.floats(1.5, 6.0),  # v0
+    st.floats(60.0, 200.0),  # k2 [N/mm]
+    st.floats(2.8, 5.0),  # L
+    st.sampled_from(EXCITATIONS),
+    st.sampled_from(["parallel", "unilateral"]),
+    st.sampled_from(["rest", "static"]),
+)
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    cases=st.lists(case, min_size=1, max_size=4),
+    layout=st.sampled_from(["each", "shared_input", "shared_system"]),
+    block=st.integers(2, 70),
+    chunk=st.integers(1, 4),
+    start=st.integers(0, T.size - 1),
+)
+def test_extremes_equal_those_of_full_responses(cases, layout, block, chunk, start):
+    """Any start sample (in the first, a middle or the last block, or a block's edge)."""
+    made = [_case(*c) for c in cases]
+    systems = [m[0] for m in made]
+    inputs = [m[1] for m in made]
+    if layout == "shared_input":
+        inputs = inputs[0]
+    elif layout == "shared_system":
+        systems = systems[0]
+    x0 = np.array([m[2] for m in made])
+    kw = {"x0": x0, "block": block, "chunk": chunk}
+    full = block_responses(systems, inputs, T, **kw)
+    got = block_responses(systems, inputs, T, extremes=start, **kw)
+    want = _row_extremes(full, start)
+    assert got.shape == (len(cases), 2)
+    scale = np.max(np.abs(full), axis=1, keepdims=True) + 1e-300
+    assert np.all(np.abs(got - want) <= 1e-12 * scale)
+
+
+def test_extremes_checked():
+    sys_, sampled, _ = _case(2.5, 100.0, 3.8, "stepped", "unilateral", "rest")
+    with pytest.raises(ValueError, match=f"extremes = {T.size}: must be in"):
+        block_responses(sys_, sampled, T, extremes=T.size)
+    with pytest.raises(ValueError, match="not both"):
+        block_responses(sys_, sampled, T, extremes=0, reduce=lambda y: y)
+    assert block_responses([], [], T, extremes=0).shape == (0, 2)
