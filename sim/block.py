@@ -350,22 +350,21 @@ def _block_chunk(plans, inputs, t, x0, L: int, extremes: int | None = None) -> n
     wt, out = _weights(one if shared_s else sp, cols, L)
     # The inputs' blocks (one row of C L samples a block), written once where the GEMM reads them.
     C = cols.size
-    by_block = shared_s  # the layout of the shared-system GEMM below
-    U = np.empty((nb, len(inputs), C, L) if by_block else (len(inputs), nb, C, L))
+    U = np.empty((len(inputs), nb, C, L))
     for i, s in enumerate(inputs):
-        _blocks(s.plus, cols, L, U[:, i] if by_block else U[i])
-    # Z[b, i]: in-block response (columns :L) and carry increment (L:, complex pairs) of case i.
-    if shared_u:
-        # One input, many systems: one GEMM against every case's weights side by side.
-        Z = (U[0].reshape(nb, C * L) @ wt.transpose(1, 0, 2).reshape(wt.shape[1], -1)).reshape(
-            nb, B, -1
-        )
+        _blocks(s.plus, cols, L, U[i])
+    # Y[i, b]: in-block response of case i in block b, g[i, b]: its carry increment (complex),
+    # case-major, so that each case's samples are contiguous rows.
+    if shared_u:  # one input, many systems: GEMMs per case against the same blocks
+        Y = np.matmul(U[0].reshape(nb, C * L), wt[..., :L])
+        g = np.matmul(U[0].reshape(nb, C * L), wt[..., L:])
     elif shared_s:
-        Z = (U.reshape(nb * B, C * L) @ wt[0]).reshape(nb, B, -1)
+        Y = (U.reshape(B * nb, C * L) @ wt[0, :, :L]).reshape(B, nb, L)
+        g = (U.reshape(B * nb, C * L) @ wt[0, :, L:]).reshape(B, nb, 2 * n)
     else:
-        Z = np.ascontiguousarray(np.matmul(U.reshape(B, nb, C * L), wt).transpose(1, 0, 2))
-    g = Z[..., L:].view(complex)  # (nb, B, n)
-    Y = Z[..., :L]  # (nb, B, L), a view: everything below adds into Z
+        Y = np.matmul(U.reshape(B, nb, C * L), wt[..., :L])
+        g = np.matmul(U.reshape(B, nb, C * L), wt[..., L:])
+    g = g.view(complex)  # (B, nb, n)
     # Modal impulses: the initial state, jumps on the grid, cut intervals.
     lam, cm, h = sp["lam"], sp["Cm"], float(sp["h"])
     qs, ds = [], []
@@ -386,52 +385,81 @@ def _block_chunk(plans, inputs, t, x0, L: int, extremes: int | None = None) -> n
         delta[first] += np.einsum("bmk,bk->bm", sp["W"], x0)
     eps = cm[cases] * delta
     blk, ps = q // L, q % L
-    rows = blk * B + cases
+    rows = cases * nb + blk
     tab = np.zeros((B, n, 2 * L), complex)
     tab[..., L:] = _powers(lam, h, np.arange(L))  # a^d at L + d, zero for d < 0
     lagidx = L + np.arange(L)[None, :] - ps[:, None]  # (M, L)
     seg = np.einsum("mn,mln->ml", eps, tab[cases[:, None], :, lagidx]).real
-    _add_rows(Y.reshape(nb * B, L), rows, seg)
-    _add_rows(g.reshape(nb * B, n), rows, eps * np.exp(lam[cases] * (h * (L - ps))[:, None]))
-    # The scan over blocks: X_0 = 0, X_b+1 = a^L X_b + g_b, block-major (nb, B, n): each step
-    # reads and writes contiguous rows.
-    aL = np.exp(lam * (h * L))
-    G = np.ascontiguousarray(g)
-    X = np.empty((nb, B, n), complex)
-    X[0] = 0.0
-    for b in range(1, nb):
-        np.multiply(X[b - 1], aL, out=X[b])
-        X[b] += G[b - 1]
-    # y = Re(a^i X_b) + in-block part, added into Y (nb, B, L); X.view(float): Re, Im side by side.
-    Xf = X.view(float)  # (nb, B, 2 n)
+    _add_rows(Y.reshape(B * nb, L), rows, seg)
+    _add_rows(g.reshape(B * nb, n), rows, eps * np.exp(lam[cases] * (h * (L - ps))[:, None]))
+    X = _scan(lam * (h * L), g)
+    # y = Re(a^i X_b) + in-block part, added into Y (B, nb, L); X.view(float): Re, Im side by side.
+    Xf = X.view(float)  # (B, nb, 2 n)
+    # Added in place by BLAS (beta = 1), on the transposes: Y[i].T is Fortran-ordered.
     if shared_s:
-        Y += (Xf.reshape(nb * B, 2 * n) @ out[0]).reshape(nb, B, L)
+        _gemm_add(Y.reshape(B * nb, L), Xf.reshape(B * nb, 2 * n), out[0])
     else:
         for i in range(B):
-            Y[:, i] += Xf[:, i] @ out[i]
+            _gemm_add(Y[i], Xf[i], out[i])
     if np.any(sp["e"]):  # the feedthrough of the inputs' slopes, E u'
         pad = np.zeros(nb * L)
         for i in range(B):
             pad[:N] = sp["e"][i] @ inputs[0 if shared_u else i].slope
-            Y[:, i] += pad.reshape(nb, L)
+            Y[i] += pad.reshape(nb, L)
     if extremes is not None:
         return _extremes(Y, N, extremes, L)
-    return np.ascontiguousarray(Y.transpose(1, 0, 2)).reshape(B, nb * L)[:, :N]
+    return np.ascontiguousarray(Y).reshape(B, nb * L)[:, :N]
+
+
+def _gemm_add(c: np.ndarray, a: np.ndarray, b: np.ndarray) -> None:
+    """``c += a @ b`` in place (``c`` and ``a`` C-contiguous; one BLAS dgemm, no temporary)."""
+    from scipy.linalg.blas import dgemm  # already imported with sim.solver's scipy.linalg
+
+    r = dgemm(1.0, b.T, a.T, 1.0, c.T, overwrite_c=True)
+    if not np.shares_memory(r, c):  # f2py made a copy (not expected for contiguous c)
+        c[...] = r.T
+
+
+def _scan(z: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """The carries ``X`` (B, nb, n): ``X_0 = 0``, ``X_b+1 = aL X_b + g_b`` with
+    ``aL = exp(z)`` (B, n), in two levels.
+
+    The blocks are grouped ``S`` (about the square root of ``nb``) at a time: a scan within
+    every group at once (``S`` steps), one across the groups (``nb / S`` steps), then
+    ``X_qS+r = aL^r X_qS + (the group's own sum up to block r - 1)``: the same sums as the
+    block-by-block recurrence (stable: ``|aL| < 1``), in about ``2 sqrt(nb)`` NumPy steps.
+    """
+    B, nb, n = g.shape
+    S = max(1, int(np.ceil(np.sqrt(nb))))
+    nq = -(-nb // S)
+    loc = np.zeros((B, nq, S, n), complex)  # g padded to nq S blocks, scanned in place
+    loc.reshape(B, nq * S, n)[:, :nb] = g
+    a_ = np.exp(z)[:, None, :]
+    for r in range(1, S):  # inclusive scan within each group
+        loc[:, :, r] += a_ * loc[:, :, r - 1]
+    head = np.empty((B, nq, n), complex)  # X at the first block of each group
+    head[:, 0] = 0.0
+    aS = np.exp(z * S)
+    for q in range(1, nq):
+        head[:, q] = aS * head[:, q - 1] + loc[:, q - 1, S - 1]
+    X = head[:, :, None, :] * np.exp(z[:, None, :] * np.arange(S)[:, None])[:, None]
+    X[:, :, 1:] += loc[:, :, :-1]
+    return X.reshape(B, nq * S, n)[:, :nb]
 
 
 def _extremes(Y: np.ndarray, N: int, start: int, L: int) -> np.ndarray:
     """``(B, 2)``: the max and min over samples ``start .. N - 1`` of each case of the
-    block-major responses ``Y`` (nb, B, L) (sample ``j`` at ``Y[j // L, :, j % L]``)."""
+    case-major responses ``Y`` (B, nb, L) (sample ``j`` of case ``i`` at ``Y[i, j // L, j % L]``).
+    """
     b0, i0 = divmod(start, L)
     b1, i1 = divmod(N - 1, L)
-    parts = [Y[b0, :, i0 : i1 + 1]] if b0 == b1 else [Y[b0, :, i0:], Y[b1, :, : i1 + 1]]
-    mx = [p.max(axis=1) for p in parts]
-    mn = [p.min(axis=1) for p in parts]
+    parts = [Y[:, b0, i0 : i1 + 1]] if b0 == b1 else [Y[:, b0, i0:], Y[:, b1, : i1 + 1]]
     if b1 > b0 + 1:
-        mid = Y[b0 + 1 : b1]
-        mx.append(mid.max(axis=0).max(axis=1))
-        mn.append(mid.min(axis=0).min(axis=1))
-    return np.stack((np.maximum.reduce(mx), np.minimum.reduce(mn)), axis=1)
+        parts.append(Y[:, b0 + 1 : b1])
+    axes = [tuple(range(1, x.ndim)) for x in parts]
+    mx = np.maximum.reduce([x.max(axis=a) for x, a in zip(parts, axes, strict=True)])
+    mn = np.minimum.reduce([x.min(axis=a) for x, a in zip(parts, axes, strict=True)])
+    return np.stack((mx, mn), axis=1)
 
 
 def block_responses(
