@@ -355,15 +355,7 @@ def _block_chunk(plans, inputs, t, x0, L: int, extremes: int | None = None) -> n
         _blocks(s.plus, cols, L, U[i])
     # Y[i, b]: in-block response of case i in block b, g[i, b]: its carry increment (complex),
     # case-major, so that each case's samples are contiguous rows.
-    if shared_u:  # one input, many systems: GEMMs per case against the same blocks
-        Y = np.matmul(U[0].reshape(nb, C * L), wt[..., :L])
-        g = np.matmul(U[0].reshape(nb, C * L), wt[..., L:])
-    elif shared_s:
-        Y = (U.reshape(B * nb, C * L) @ wt[0, :, :L]).reshape(B, nb, L)
-        g = (U.reshape(B * nb, C * L) @ wt[0, :, L:]).reshape(B, nb, 2 * n)
-    else:
-        Y = np.matmul(U.reshape(B, nb, C * L), wt[..., :L])
-        g = np.matmul(U.reshape(B, nb, C * L), wt[..., L:])
+    Y, g = _products(U.reshape(len(inputs), nb, C * L), wt, L, C, B, shared_u, shared_s)
     g = g.view(complex)  # (B, nb, n)
     # Modal impulses: the initial state, jumps on the grid, cut intervals.
     lam, cm, h = sp["lam"], sp["Cm"], float(sp["h"])
@@ -409,6 +401,51 @@ def _block_chunk(plans, inputs, t, x0, L: int, extremes: int | None = None) -> n
     if extremes is not None:
         return _extremes(Y, N, extremes, L)
     return np.ascontiguousarray(Y).reshape(B, nb * L)[:, :N]
+
+
+#: The share of blocks of constant input (every live channel) from which
+#: :func:`_products` treats those blocks apart.
+CONSTANT_SHARE = 0.5
+
+
+def _products(U, wt, L, C, B, shared_u, shared_s) -> tuple[np.ndarray, np.ndarray]:
+    """The products of the inputs' blocks ``U`` (cases or 1, nb, C L) with the weights ``wt``
+    (systems or 1, C L, L + 2 n): ``Y`` (B, nb, L) and ``g`` (B, nb, 2 n), case by case.
+
+    A block whose input is constant on every channel (exact comparison: a rail of steps holds
+    its value over most blocks) has the product ``A @ (sum over r of wt[c L + r])``, ``A`` its
+    C values: ``C`` multiply-adds per column instead of ``C L``.  When at least
+    :data:`CONSTANT_SHARE` of the blocks are constant, they are computed so (the same sums
+    with ``A`` factored out: equal up to rounding) and the GEMM runs over the others only.
+    """
+    nI, nb, CL = U.shape
+    cols = [slice(0, L), slice(L, None)]
+    const = np.all(U.reshape(nI, nb, C, L) == U.reshape(nI, nb, C, L)[..., :1], axis=(2, 3))
+    if np.mean(const) < CONSTANT_SHARE:
+        if shared_u:  # one input, many systems: GEMMs per case against the same blocks
+            return tuple(np.matmul(U[0], wt[..., c]) for c in cols)
+        if shared_s:
+            return tuple((U.reshape(B * nb, CL) @ wt[0, :, c]).reshape(B, nb, -1) for c in cols)
+        return tuple(np.matmul(U, wt[..., c]) for c in cols)
+    A = np.ascontiguousarray(U.reshape(nI, nb, C, L)[..., 0])  # (nI, nb, C)
+    wsum = wt.reshape(wt.shape[0], C, L, -1).sum(axis=2)  # (Bw, C, L + 2 n)
+    out = []
+    for c in cols:
+        if shared_u:
+            Z = np.matmul(A[0], wsum[..., c])  # (B, nb, .)
+            nc = np.flatnonzero(~const[0])
+            Z[:, nc] = np.matmul(U[0, nc], wt[..., c])
+        elif shared_s:
+            Z = (A.reshape(B * nb, C) @ wsum[0, :, c]).reshape(B, nb, -1)
+            nc = np.flatnonzero(~const.reshape(-1))
+            Z.reshape(B * nb, -1)[nc] = U.reshape(B * nb, CL)[nc] @ wt[0, :, c]
+        else:
+            Z = np.matmul(A, wsum[..., c])
+            for i in range(B):
+                nc = np.flatnonzero(~const[i])
+                Z[i, nc] = U[i, nc] @ wt[i, :, c]
+        out.append(Z)
+    return out[0], out[1]
 
 
 def _gemm_add(c: np.ndarray, a: np.ndarray, b: np.ndarray) -> None:
