@@ -30,7 +30,14 @@ from elevib.sim.batch import ModalPlan, _check_grid, modal_plan
 from elevib.sim.solver import SampledInput, _foh_weights, _interior_corrections
 from elevib.sim.system import LinearSystem
 
-__all__ = ["BLOCK", "block_flops", "block_responses", "fill_modal_forms", "modal_plans"]
+__all__ = [
+    "BLOCK",
+    "block_flops",
+    "block_responses",
+    "fill_modal_forms",
+    "modal_plans",
+    "restrict_plan",
+]
 
 
 # -- Block engine: many systems and/or many inputs, the recurrence as matrix products -----------
@@ -105,6 +112,26 @@ def modal_plans(systems: Sequence[LinearSystem], h: float, output: str = "a_h") 
             made[id(s)] = modal_plan(s, h, output)
         s.__dict__.setdefault("_plans", {})[key] = made[id(s)]
     return [made[id(s)] for s in systems]
+
+
+def restrict_plan(plan: ModalPlan, channels: np.ndarray) -> ModalPlan:
+    """``plan`` for the inputs ``channels`` only (its input columns restricted, in order).
+
+    With inputs holding those rows only (``sample_rails_many(..., live_only=True)``), the
+    block engine gives the responses of the full inputs whose other rows are zero: they only
+    ever add exact zeros.
+    """
+    from dataclasses import replace
+
+    c = np.asarray(channels)
+    return replace(
+        plan,
+        Gm=np.ascontiguousarray(plan.Gm[:, c]),
+        p_minus=np.ascontiguousarray(plan.p_minus[:, c]),
+        p_plus=np.ascontiguousarray(plan.p_plus[:, c]),
+        d=plan.d[c],
+        e=plan.e[c],
+    )
 
 
 def fill_modal_forms(systems: Sequence[LinearSystem]) -> list[LinearSystem]:

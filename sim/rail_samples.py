@@ -100,6 +100,7 @@ def sample_rails_many(
     signs: np.ndarray,
     t_end: float,
     t: np.ndarray,
+    live_only: bool = False,
 ) -> list[SampledInput]:
     """The four sampled rail inputs of each case, built together.
 
@@ -117,16 +118,26 @@ def sample_rails_many(
         End of the inputs [s] (``>= t[-1]``).
     t : ndarray, shape (N,)
         The uniform record grid, starting at 0.
+    live_only : bool
+        Keep only the channels of non-zero sign (their rows, in order; ``channels`` numbers
+        them ``0 .. C - 1``): the zero channels are never written (see
+        :func:`sim.block.restrict_plan` for the systems' side).
 
     Returns
     -------
     list of SampledInput
-        What ``sample_input(rail_inputs(...), t)`` gives each case (to rounding).
+        What ``sample_input(rail_inputs(...), t)`` gives each case (to rounding), or its live
+        rows.
     """
     offsets = np.asarray(offsets, dtype=float)
     v0 = np.asarray(v0, dtype=float)
     n, N = v0.size, t.size
     T, case_of, L, R = _merged(prof, offsets, v0, signs, t_end)
+    live = np.flatnonzero(signs != 0.0)
+    if live_only:  # the live rows only, renumbered 0 .. C - 1
+        L, R, signs = L[live], R[live], signs[live]
+        live = np.arange(live.size)
+    n_rows = signs.size
     h = _step(t)
     tol = grid_tolerance(t, h)
     # Segments: knot k of a case starts one unless it is the case's last knot.
@@ -140,15 +151,14 @@ def sample_rails_many(
     stop = np.r_[start[1:], N]
     stop[lk[seg + 1]] = N
     counts = stop - start
-    live = np.flatnonzero(signs != 0.0)
-    plus = np.empty((n, 4, N))  # the live rows are all written below, the others are zero
+    plus = np.empty((n, n_rows, N))  # the live rows are all written below, the others are zero
     plus[:, signs == 0.0] = 0.0
     linear = bool(np.any(seg_slope[live] != 0.0))  # exact: zero slopes were set as zeros
     if linear:
-        slope = np.zeros((n, 4, N))
+        slope = np.zeros((n, n_rows, N))
         dt = np.tile(t, n) - np.repeat(T[seg], counts)  # t - T[j] of sample_input
     else:  # a rail of steps: every case's slopes are one read-only array of zeros
-        slope = np.broadcast_to(np.zeros((4, N)), (n, 4, N))
+        slope = np.broadcast_to(np.zeros((n_rows, N)), (n, n_rows, N))
     for c in live:
         if linear:
             sl = np.repeat(seg_slope[c], counts)
@@ -156,7 +166,7 @@ def sample_rails_many(
             plus[:, c] = (np.repeat(R[c, seg], counts) + sl * dt).reshape(n, N)
         else:
             plus[:, c] = np.repeat(R[c, seg], counts).reshape(n, N)
-    minus = np.empty((n, 4, N))
+    minus = np.empty((n, n_rows, N))
     minus[:, signs == 0.0] = 0.0
     minus[:, live] = plus[:, live]
     # Knots on the grid take their limits at their sample.

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from elevib.sim.batch import Basis
-from elevib.sim.block import block_responses, fill_modal_forms
+from elevib.sim.block import block_responses, fill_modal_forms, modal_plans, restrict_plan
 from elevib.sim.excitation import channel_offsets, distribution_signs, make_profile
 from elevib.sim.params import _BY_FIELD, Parameters, _check_number, _check_relations
 from elevib.sim.rail_samples import sample_rails_many
@@ -166,20 +166,49 @@ def _metrics(
             initial_state(s_, u, p, excitation, settings) for p, s_ in zip(ps, systems, strict=True)
         ]
         return _block_metrics(systems, sampled, t, np.array(x0), settings)
+    live = _live_plans(shared or systems, distribution, t)
     out = []
     for i in range(0, len(ps), RAIL_CHUNK):
         part, sys_part = ps[i : i + RAIL_CHUNK], systems[i : i + RAIL_CHUNK]
-        inputs, x0 = _point_inputs(part, sys_part, excitation, distribution, amplitude, settings)
-        out.append(_block_metrics(shared or sys_part, inputs, t, x0, settings))
+        inputs, x0, restricted = _point_inputs(
+            part, sys_part, excitation, distribution, amplitude, settings, live is not None
+        )
+        if not restricted:
+            engine_part = shared or sys_part
+        else:
+            engine_part = live[0] if shared else live[i : i + RAIL_CHUNK]
+        out.append(_block_metrics(engine_part, inputs, t, x0, settings))
     return np.concatenate(out)
 
 
-def _point_inputs(ps, systems, excitation, distribution, amplitude, settings):
+def _live_plans(systems, distribution: str, t: np.ndarray):
+    """The block engine's plans of ``systems`` (one or a list) for the channels of non-zero
+    sign only (:func:`sim.block.restrict_plan`), or None when every channel is live or a system
+    is nearly defective (the engine runs those case by case: it takes the systems)."""
+    from elevib.sim.solver import MAX_MODAL_CONDITION
+
+    live = np.flatnonzero(distribution_signs(distribution) != 0.0)
+    many = systems if isinstance(systems, list) else [systems]
+    if live.size == 4 or any(
+        not s_.modal.condition <= MAX_MODAL_CONDITION for s_ in fill_modal_forms(many)
+    ):
+        return None
+    h = float(t[1] - t[0])
+    made = {}
+    for s_, plan in zip(many, modal_plans(many, h), strict=True):
+        if id(s_) not in made:
+            made[id(s_)] = restrict_plan(plan, live)
+    return [made[id(s_)] for s_ in many]
+
+
+def _point_inputs(ps, systems, excitation, distribution, amplitude, settings, live_only=False):
     """The sampled rails and initial states of points whose rails differ (velocity, spacing).
 
     A piecewise-linear rail from a ``"rest"`` or ``"static"`` start: every point's inputs in one
     vectorised call (:func:`sim.rail_samples.sample_rails_many`, the same numbers as
-    :func:`case_inputs`); else :func:`case_inputs` point by point.
+    :func:`case_inputs`; with ``live_only`` the rows of non-zero sign only); else
+    :func:`case_inputs` point by point.  Returns the inputs, the initial states and whether the
+    inputs hold the live rows only.
     """
     prof = make_profile(excitation, amplitude, ps[0].delta_l, settings.period)
     if getattr(prof, "smooth", False) or settings.initial_state == "periodic":
@@ -188,7 +217,7 @@ def _point_inputs(ps, systems, excitation, distribution, amplitude, settings):
             initial_state(s_, u, p, excitation, settings)
             for (u, _), p, s_ in zip(pairs, ps, systems, strict=True)
         ]
-        return [s_ for _, s_ in pairs], np.array(x0)
+        return [s_ for _, s_ in pairs], np.array(x0), False
     inputs = sample_rails_many(
         prof,
         np.array([channel_offsets(p, settings.lead) for p in ps]),
@@ -196,9 +225,15 @@ def _point_inputs(ps, systems, excitation, distribution, amplitude, settings):
         distribution_signs(distribution),
         settings.duration,
         time_grid(settings.duration, settings.fs),
+        live_only=live_only,
     )
-    x0 = [start_state(s_, u.plus[:, 0], settings) for s_, u in zip(systems, inputs, strict=True)]
-    return inputs, np.array(x0)
+    rows = np.flatnonzero(distribution_signs(distribution) != 0.0) if live_only else slice(None)
+    x0 = []
+    for s_, u in zip(systems, inputs, strict=True):
+        u0 = np.zeros(4)
+        u0[rows] = u.plus[:, 0]  # the other channels are zero
+        x0.append(start_state(s_, u0, settings))
+    return inputs, np.array(x0), live_only
 
 
 def _block_metrics(systems, inputs, t: np.ndarray, x0: np.ndarray, settings: Settings):

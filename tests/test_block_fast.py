@@ -72,3 +72,70 @@ def test_extremes_checked():
     with pytest.raises(ValueError, match="not both"):
         block_responses(sys_, sampled, T, extremes=0, reduce=lambda y: y)
     assert block_responses([], [], T, extremes=0).shape == (0, 2)
+
+
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    points=st.lists(st.tuples(st.floats(1.5, 6.0), st.floats(2.8, 5.0)), min_size=1, max_size=4),
+    ex=st.sampled_from(["stepped", "pulsed", "triangular"]),
+    lead=st.sampled_from(["top", "bottom"]),
+    dist=st.sampled_from(["unilateral", "symmetrical"]),
+)
+def test_live_rows_and_restricted_plans_equal_the_full_inputs(points, ex, lead, dist):
+    """sample_rails_many(live_only=True) holds the live rows of the full inputs, and the block
+    engine on them with restrict_plan gives the full inputs' responses (to 1e-12)."""
+    from elevib.sim.block import modal_plans, restrict_plan
+    from elevib.sim.excitation import channel_offsets, distribution_signs, make_profile
+    from elevib.sim.rail_samples import sample_rails_many
+
+    s = S.replace(lead=lead)
+    ps = [P.replace(v0=v0).with_spacing(L) for v0, L in points]
+    signs = distribution_signs(dist)
+    live = np.flatnonzero(signs != 0.0)
+    prof = make_profile(ex, 1e-3, P.delta_l, s.period)
+    args = (np.array([channel_offsets(p, lead) for p in ps]), np.array([p.v0 for p in ps]))
+    full = sample_rails_many(prof, *args, signs, s.duration, T)
+    part = sample_rails_many(prof, *args, signs, s.duration, T, live_only=True)
+    for f, q in zip(full, part, strict=True):
+        for name in ("plus", "minus", "slope", "sub_start", "sub_end"):
+            np.testing.assert_array_equal(getattr(q, name), getattr(f, name)[live])
+        for name in ("sub_k", "sub_a", "sub_b", "jumps"):
+            np.testing.assert_array_equal(getattr(q, name), getattr(f, name))
+        np.testing.assert_array_equal(q.channels, np.arange(live.size))
+    systems = [case_system(p, s) for p in ps]
+    plans = [restrict_plan(pl, live) for pl in modal_plans(systems, float(T[1] - T[0]))]
+    want = block_responses(systems, full, T)
+    got = block_responses(plans, part, T)
+    scale = np.max(np.abs(want), axis=1, keepdims=True) + 1e-300
+    assert np.all(np.abs(got - want) <= 1e-12 * scale)
+
+
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    cases=st.lists(case, min_size=1, max_size=4),
+    layout=st.sampled_from(["each", "shared_input", "shared_system"]),
+    block=st.integers(2, 70),
+)
+def test_constant_blocks_equal_the_full_product(cases, layout, block):
+    """Blocks of constant input by their values against the summed weights (forced on for
+    any share of such blocks) against the plain GEMM (forced off)."""
+    from elevib.sim import block as blk
+
+    made = [_case(*c) for c in cases]
+    systems = [m[0] for m in made]
+    inputs = [m[1] for m in made]
+    if layout == "shared_input":
+        inputs = inputs[0]
+    elif layout == "shared_system":
+        systems = systems[0]
+    kw = {"x0": np.array([m[2] for m in made]), "block": block}
+    saved = blk.CONSTANT_SHARE
+    try:
+        blk.CONSTANT_SHARE = 2.0  # never
+        plain = block_responses(systems, inputs, T, **kw)
+        blk.CONSTANT_SHARE = 0.0  # always
+        split = block_responses(systems, inputs, T, **kw)
+    finally:
+        blk.CONSTANT_SHARE = saved
+    scale = np.max(np.abs(plain), axis=1, keepdims=True) + 1e-300
+    assert np.all(np.abs(split - plain) <= 1e-12 * scale)
