@@ -69,6 +69,9 @@ __all__ = [
 BLOCK = 32
 #: Cases computed together by :func:`block_responses` (bounds its temporaries).
 BLOCK_CHUNK = 64
+#: The share of blocks of constant input (on every live channel) from which a chunk's products
+#: treat those blocks apart (:func:`_products_constant`).
+CONSTANT_SHARE = 0.5
 
 
 def block_flops(n_samples: int, n_modes: int = 4, channels: int = 2, block: int = BLOCK) -> int:
@@ -377,12 +380,16 @@ def _block_chunk(plans, inputs, t, x0, L: int, extremes: int | None = None) -> n
     wt, out = _weights(one if shared_s else sp, cols, L)
     # The inputs' blocks (one row of C L samples a block), written once where the GEMM reads them.
     C = cols.size
-    U = np.empty((len(inputs), nb, C, L))
-    for i, s in enumerate(inputs):
-        _blocks(s.plus, cols, L, U[i])
     # Y[i, b]: in-block response of case i in block b, g[i, b]: its carry increment (complex),
     # case-major, so that each case's samples are contiguous rows.
-    Y, g = _products(U.reshape(len(inputs), nb, C * L), wt, L, C, B, shared_u, shared_s)
+    const = [_constant_blocks(s.plus, cols, L, nb) for s in inputs]
+    if np.mean(const) >= CONSTANT_SHARE:
+        Y, g = _products_constant(inputs, const, cols, wt, L, B, shared_u, shared_s)
+    else:
+        U = np.empty((len(inputs), nb, C, L))
+        for i, s in enumerate(inputs):
+            _blocks(s.plus, cols, L, U[i])
+        Y, g = _products(U.reshape(len(inputs), nb, C * L), wt, L, B, shared_u, shared_s)
     g = g.view(complex)  # (B, nb, n)
     # Modal impulses: the initial state, jumps on the grid, cut intervals.
     lam, cm, h = sp["lam"], sp["Cm"], float(sp["h"])
@@ -430,49 +437,68 @@ def _block_chunk(plans, inputs, t, x0, L: int, extremes: int | None = None) -> n
     return np.ascontiguousarray(Y).reshape(B, nb * L)[:, :N]
 
 
-#: The share of blocks of constant input (every live channel) from which
-#: :func:`_products` treats those blocks apart.
-CONSTANT_SHARE = 0.5
-
-
-def _products(U, wt, L, C, B, shared_u, shared_s) -> tuple[np.ndarray, np.ndarray]:
+def _products(U, wt, L, B, shared_u, shared_s) -> tuple[np.ndarray, np.ndarray]:
     """The products of the inputs' blocks ``U`` (cases or 1, nb, C L) with the weights ``wt``
-    (systems or 1, C L, L + 2 n): ``Y`` (B, nb, L) and ``g`` (B, nb, 2 n), case by case.
-
-    A block whose input is constant on every channel (exact comparison: a rail of steps holds
-    its value over most blocks) has the product ``A @ (sum over r of wt[c L + r])``, ``A`` its
-    C values: ``C`` multiply-adds per column instead of ``C L``.  When at least
-    :data:`CONSTANT_SHARE` of the blocks are constant, they are computed so (the same sums
-    with ``A`` factored out: equal up to rounding) and the GEMM runs over the others only.
-    """
-    nI, nb, CL = U.shape
+    (systems or 1, C L, L + 2 n): ``Y`` (B, nb, L) and ``g`` (B, nb, 2 n), case by case."""
+    nb, CL = U.shape[1:]
     cols = [slice(0, L), slice(L, None)]
-    const = np.all(U.reshape(nI, nb, C, L) == U.reshape(nI, nb, C, L)[..., :1], axis=(2, 3))
-    if np.mean(const) < CONSTANT_SHARE:
-        if shared_u:  # one input, many systems: GEMMs per case against the same blocks
-            return tuple(np.matmul(U[0], wt[..., c]) for c in cols)
-        if shared_s:
-            return tuple((U.reshape(B * nb, CL) @ wt[0, :, c]).reshape(B, nb, -1) for c in cols)
-        return tuple(np.matmul(U, wt[..., c]) for c in cols)
-    A = np.ascontiguousarray(U.reshape(nI, nb, C, L)[..., 0])  # (nI, nb, C)
-    wsum = wt.reshape(wt.shape[0], C, L, -1).sum(axis=2)  # (Bw, C, L + 2 n)
-    out = []
+    if shared_u:  # one input, many systems: GEMMs per case against the same blocks
+        return tuple(np.matmul(U[0], wt[..., c]) for c in cols)
+    if shared_s:
+        return tuple((U.reshape(B * nb, CL) @ wt[0, :, c]).reshape(B, nb, -1) for c in cols)
+    return tuple(np.matmul(U, wt[..., c]) for c in cols)
+
+
+def _constant_blocks(x: np.ndarray, cols: np.ndarray, L: int, nb: int) -> np.ndarray:
+    """``(nb,)``: True where block ``b`` of the rows ``cols`` of ``x`` (n_in, N) is constant on
+    every channel (exact comparisons; a partial last block is zero padded: not constant)."""
+    N = x.shape[1]
+    changes = np.zeros(nb, bool)
     for c in cols:
+        j = np.flatnonzero(x[c, 1:] != x[c, :-1])  # samples j and j + 1 differ
+        changes[j[j % L != L - 1] // L] = True  # both in block j // L
+    if N % L:
+        changes[-1] = True
+    return ~changes
+
+
+def _products_constant(inputs, const, cols, wt, L, B, shared_u, shared_s):
+    """:func:`_products` where most blocks hold a constant input (a rail of steps).
+
+    Such a block's product is ``A @ (sum over r of wt[c L + r])``, ``A`` its C values: C
+    multiply-adds per column instead of C L (the same sums with ``A`` factored out: equal up
+    to rounding); the GEMM runs over the other blocks only, gathered from the inputs (no blocks
+    of the whole record are made).
+    """
+    C, nb = cols.size, const[0].size
+    A = np.stack([s.plus[cols, ::L].T for s in inputs])  # (nI, nb, C): each block's first value
+    nc = [np.flatnonzero(~k) for k in const]
+    rows = [_block_rows(s.plus, cols, k, L) for s, k in zip(inputs, nc, strict=True)]
+    wsum = wt.reshape(wt.shape[0], C, L, -1).sum(axis=2)  # (systems or 1, C, L + 2 n)
+    out = []
+    for c in (slice(0, L), slice(L, None)):
         if shared_u:
             Z = np.matmul(A[0], wsum[..., c])  # (B, nb, .)
-            nc = np.flatnonzero(~const[0])
-            Z[:, nc] = np.matmul(U[0, nc], wt[..., c])
+            Z[:, nc[0]] = np.matmul(rows[0], wt[..., c])
         elif shared_s:
             Z = (A.reshape(B * nb, C) @ wsum[0, :, c]).reshape(B, nb, -1)
-            nc = np.flatnonzero(~const.reshape(-1))
-            Z.reshape(B * nb, -1)[nc] = U.reshape(B * nb, CL)[nc] @ wt[0, :, c]
+            at = np.concatenate([i * nb + k for i, k in enumerate(nc)])
+            Z.reshape(B * nb, -1)[at] = np.concatenate(rows) @ wt[0, :, c]
         else:
             Z = np.matmul(A, wsum[..., c])
             for i in range(B):
-                nc = np.flatnonzero(~const[i])
-                Z[i, nc] = U[i, nc] @ wt[i, :, c]
+                Z[i, nc[i]] = rows[i] @ wt[i, :, c]
         out.append(Z)
     return out[0], out[1]
+
+
+def _block_rows(x: np.ndarray, cols: np.ndarray, blocks: np.ndarray, L: int) -> np.ndarray:
+    """The rows of :func:`_blocks` for ``blocks`` only: (len(blocks), C L), zero padded."""
+    N = x.shape[1]
+    idx = blocks[:, None] * L + np.arange(L)  # (m, L)
+    v = x[cols][:, np.minimum(idx, N - 1)]  # (C, m, L)
+    v[:, idx >= N] = 0.0
+    return v.transpose(1, 0, 2).reshape(blocks.size, cols.size * L)
 
 
 def _gemm_add(c: np.ndarray, a: np.ndarray, b: np.ndarray) -> None:

@@ -61,7 +61,8 @@ def test_extremes_equal_those_of_full_responses(cases, layout, block, chunk, sta
     got = block_responses(systems, inputs, T, extremes=start, **kw)
     want = _row_extremes(full, start)
     assert got.shape == (len(cases), 2)
-    scale = np.max(np.abs(full), axis=1, keepdims=True) + 1e-300
+    # relative to the response, floor 1e-15 m/s^2 (the rounding of a response at rest)
+    scale = np.max(np.abs(full), axis=1, keepdims=True) + 1e-3
     assert np.all(np.abs(got - want) <= 1e-12 * scale)
 
 
@@ -106,7 +107,8 @@ def test_live_rows_and_restricted_plans_equal_the_full_inputs(points, ex, lead, 
     plans = [restrict_plan(pl, live) for pl in modal_plans(systems, float(T[1] - T[0]))]
     want = block_responses(systems, full, T)
     got = block_responses(plans, part, T)
-    scale = np.max(np.abs(want), axis=1, keepdims=True) + 1e-300
+    # relative to the response, floor 1e-15 m/s^2 (the rounding of a response at rest)
+    scale = np.max(np.abs(want), axis=1, keepdims=True) + 1e-3
     assert np.all(np.abs(got - want) <= 1e-12 * scale)
 
 
@@ -137,5 +139,6 @@ def test_constant_blocks_equal_the_full_product(cases, layout, block):
         split = block_responses(systems, inputs, T, **kw)
     finally:
         blk.CONSTANT_SHARE = saved
-    scale = np.max(np.abs(plain), axis=1, keepdims=True) + 1e-300
+    # relative to the response, floor 1e-15 m/s^2 (the rounding of a response at rest)
+    scale = np.max(np.abs(plain), axis=1, keepdims=True) + 1e-3
     assert np.all(np.abs(split - plain) <= 1e-12 * scale)
