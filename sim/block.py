@@ -511,30 +511,18 @@ def _gemm_add(c: np.ndarray, a: np.ndarray, b: np.ndarray) -> None:
 
 
 def _scan(z: np.ndarray, g: np.ndarray) -> np.ndarray:
-    """The carries ``X`` (B, nb, n): ``X_0 = 0``, ``X_b+1 = aL X_b + g_b`` with
-    ``aL = exp(z)`` (B, n), in two levels.
-
-    The blocks are grouped ``S`` (about the square root of ``nb``) at a time: a scan within
-    every group at once (``S`` steps), one across the groups (``nb / S`` steps), then
-    ``X_qS+r = aL^r X_qS + (the group's own sum up to block r - 1)``: the same sums as the
-    block-by-block recurrence (stable: ``|aL| < 1``), in about ``2 sqrt(nb)`` NumPy steps.
-    """
+    """The carries ``X`` (B, nb, n), C-contiguous: ``X_0 = 0``, ``X_b+1 = aL X_b + g_b`` with
+    ``aL = exp(z)`` (B, n); block by block over block-major copies (each step two NumPy
+    operations on contiguous rows of B n values)."""
     B, nb, n = g.shape
-    S = max(1, int(np.ceil(np.sqrt(nb))))
-    nq = -(-nb // S)
-    loc = np.zeros((B, nq, S, n), complex)  # g padded to nq S blocks, scanned in place
-    loc.reshape(B, nq * S, n)[:, :nb] = g
-    a_ = np.exp(z)[:, None, :]
-    for r in range(1, S):  # inclusive scan within each group
-        loc[:, :, r] += a_ * loc[:, :, r - 1]
-    head = np.empty((B, nq, n), complex)  # X at the first block of each group
-    head[:, 0] = 0.0
-    aS = np.exp(z * S)
-    for q in range(1, nq):
-        head[:, q] = aS * head[:, q - 1] + loc[:, q - 1, S - 1]
-    X = head[:, :, None, :] * np.exp(z[:, None, :] * np.arange(S)[:, None])[:, None]
-    X[:, :, 1:] += loc[:, :, :-1]
-    return X.reshape(B, nq * S, n)[:, :nb]
+    aL = np.exp(z)
+    G = np.ascontiguousarray(g.transpose(1, 0, 2))
+    X = np.empty((nb, B, n), complex)
+    X[0] = 0.0
+    for b in range(1, nb):
+        np.multiply(X[b - 1], aL, out=X[b])
+        X[b] += G[b - 1]
+    return np.ascontiguousarray(X.transpose(1, 0, 2))
 
 
 def _extremes(Y: np.ndarray, N: int, start: int, L: int) -> np.ndarray:
