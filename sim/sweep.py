@@ -321,9 +321,15 @@ def _sweep_systems(ps: list[Parameters], settings: Settings) -> list:
 
 
 def _resolution_messages(systems: list, settings: Settings) -> list[str]:
+    """The messages of :func:`resolution_check` of the distinct systems, in order; a system
+    none of whose modes (visible or not) needs more than ``fs`` is skipped (it has none)."""
+    from elevib.sim.run import SAMPLES_PER_PERIOD
+
     seen: dict[str, None] = {}
     for sys_ in {id(s): s for s in systems}.values():
-        seen.update(dict.fromkeys(resolution_check(sys_, settings.fs)))
+        f_max = float(np.max(np.abs(sys_.modal.lam.imag))) / (2 * np.pi)
+        if settings.fs < SAMPLES_PER_PERIOD * f_max:  # the test resolution_check makes per mode
+            seen.update(dict.fromkeys(resolution_check(sys_, settings.fs)))
     return list(seen)
 
 
