@@ -511,18 +511,17 @@ def _gemm_add(c: np.ndarray, a: np.ndarray, b: np.ndarray) -> None:
 
 
 def _scan(z: np.ndarray, g: np.ndarray) -> np.ndarray:
-    """The carries ``X`` (B, nb, n), C-contiguous: ``X_0 = 0``, ``X_b+1 = aL X_b + g_b`` with
-    ``aL = exp(z)`` (B, n); block by block over block-major copies (each step two NumPy
-    operations on contiguous rows of B n values)."""
+    """The carries ``X`` (B, nb, n): ``X_0 = 0``, ``X_b+1 = aL X_b + g_b`` with ``aL = exp(z)``
+    (B, n), block by block (two NumPy operations a block, on every case at once; measured
+    faster than transposing to block-major rows and back, and than a two-level scan)."""
     B, nb, n = g.shape
     aL = np.exp(z)
-    G = np.ascontiguousarray(g.transpose(1, 0, 2))
-    X = np.empty((nb, B, n), complex)
-    X[0] = 0.0
+    X = np.empty((B, nb, n), complex)
+    X[:, 0] = 0.0
     for b in range(1, nb):
-        np.multiply(X[b - 1], aL, out=X[b])
-        X[b] += G[b - 1]
-    return np.ascontiguousarray(X.transpose(1, 0, 2))
+        np.multiply(X[:, b - 1], aL, out=X[:, b])
+        X[:, b] += g[:, b - 1]
+    return X
 
 
 def _extremes(Y: np.ndarray, N: int, start: int, L: int) -> np.ndarray:
