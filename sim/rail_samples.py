@@ -166,9 +166,7 @@ def sample_rails_many(
             plus[:, c] = (np.repeat(R[c, seg], counts) + sl * dt).reshape(n, N)
         else:
             plus[:, c] = np.repeat(R[c, seg], counts).reshape(n, N)
-    minus = np.empty((n, n_rows, N))
-    minus[:, signs == 0.0] = 0.0
-    minus[:, live] = plus[:, live]
+    minus = plus.copy()  # the zero rows too; knots on the grid set their left limits below
     # Knots on the grid take their limits at their sample.
     g = np.rint((T - t[0]) / h).astype(np.int64)
     inside = (g >= 0) & (g < N)
