@@ -154,8 +154,12 @@ def _sweeps() -> dict:
     t_import = time.perf_counter() - t0
     sweep_array("k2", K2_VALUES[:3], params=p, engine="lfilter")  # warm-up of our own code
 
+    per: dict[str, float] = {}  # CPU time of each variable's sweeps (all rail models) in a run
+
     def run():
+        per.clear()
         for var, vals, ex in jobs:
+            c0 = time.process_time()
             sweep_array(
                 var,
                 vals,
@@ -165,19 +169,22 @@ def _sweeps() -> dict:
                 params=p,
                 engine="lfilter",
             )
+            per[var] = per.get(var, 0.0) + time.process_time() - c0
 
-    best_wall, best_cpu = float("inf"), float("inf")
+    best_wall, best_cpu, best_per = float("inf"), float("inf"), {}
     for _ in range(3):
         t0, c0 = time.perf_counter(), time.process_time()
         run()
         best_wall = min(best_wall, time.perf_counter() - t0)
         best_cpu = min(best_cpu, time.process_time() - c0)
+        best_per = {k: min(v, best_per.get(k, float("inf"))) for k, v in per.items()}
     from elevib.sim.block import block_flops
 
     return {
         "responses": n,
         "time_s": best_wall,
         "cpu_s": best_cpu,
+        "per_sweep_cpu_s": best_per,
         "per_response_ms": best_wall / n * 1e3,
         "target_s": 0.3,
         "block_flops_per_response": block_flops(20001),
@@ -443,6 +450,8 @@ def _print_table(r: dict) -> None:
             f"{w['block_flops_per_response'] / 1e6:.1f} Mflop a response by the block engine) "
             f"| <= {w['target_s']} s |"
         )
+        per = ", ".join(f"{k} {v * 1e3:.0f} ms" for k, v in w.get("per_sweep_cpu_s", {}).items())
+        lines.append(f"| sweeps' CPU by variable (best of 3 runs each) | {per} | |")
     if "batch" in r:
         b = r["batch"]
         lines.append(
