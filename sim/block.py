@@ -419,22 +419,23 @@ def _block_chunk(plans, inputs, t, x0, L: int, extremes: int | None = None) -> n
     _add_rows(Y.reshape(B * nb, L), rows, seg)
     _add_rows(g.reshape(B * nb, n), rows, eps * np.exp(lam[cases] * (h * (L - ps))[:, None]))
     X = _scan(lam * (h * L), g)
-    # y = Re(a^i X_b) + in-block part, added into Y (B, nb, L); X.view(float): Re, Im side by side.
+    # y = Re(a^i X_b) + in-block part, added into Y (B, nb, L) case by case, in place by BLAS
+    # (beta = 1, on the transposes: Y[i].T is Fortran-ordered); X.view(float): Re, Im side by
+    # side.  The extremes of a case are taken right after, while its samples are in cache.
     Xf = X.view(float)  # (B, nb, 2 n)
-    # Added in place by BLAS (beta = 1), on the transposes: Y[i].T is Fortran-ordered.
-    if shared_s:
-        _gemm_add(Y.reshape(B * nb, L), Xf.reshape(B * nb, 2 * n), out[0])
-    else:
-        for i in range(B):
-            _gemm_add(Y[i], Xf[i], out[i])
-    if np.any(sp["e"]):  # the feedthrough of the inputs' slopes, E u'
-        pad = np.zeros(nb * L)
-        for i in range(B):
+    ext = None if extremes is None else np.empty((B, 2))
+    pad = np.zeros(nb * L) if np.any(sp["e"]) else None  # the feedthrough of the slopes, E u'
+    for i in range(B):
+        _gemm_add(Y[i], Xf[i], out[0 if shared_s else i])
+        if pad is not None:
             pad[:N] = sp["e"][i] @ inputs[0 if shared_u else i].slope
             Y[i] += pad.reshape(nb, L)
-    if extremes is not None:
-        return _extremes(Y, N, extremes, L)
-    return np.ascontiguousarray(Y).reshape(B, nb * L)[:, :N]
+        if ext is not None:
+            yi = Y[i].reshape(nb * L)[extremes:N]  # sample j of case i at j (Y is contiguous)
+            ext[i] = yi.max(), yi.min()
+    if ext is not None:
+        return ext
+    return Y.reshape(B, nb * L)[:, :N]
 
 
 def _products(U, wt, L, B, shared_u, shared_s) -> tuple[np.ndarray, np.ndarray]:
@@ -522,21 +523,6 @@ def _scan(z: np.ndarray, g: np.ndarray) -> np.ndarray:
         np.multiply(X[:, b - 1], aL, out=X[:, b])
         X[:, b] += g[:, b - 1]
     return X
-
-
-def _extremes(Y: np.ndarray, N: int, start: int, L: int) -> np.ndarray:
-    """``(B, 2)``: the max and min over samples ``start .. N - 1`` of each case of the
-    case-major responses ``Y`` (B, nb, L) (sample ``j`` of case ``i`` at ``Y[i, j // L, j % L]``).
-    """
-    b0, i0 = divmod(start, L)
-    b1, i1 = divmod(N - 1, L)
-    parts = [Y[:, b0, i0 : i1 + 1]] if b0 == b1 else [Y[:, b0, i0:], Y[:, b1, : i1 + 1]]
-    if b1 > b0 + 1:
-        parts.append(Y[:, b0 + 1 : b1])
-    axes = [tuple(range(1, x.ndim)) for x in parts]
-    mx = np.maximum.reduce([x.max(axis=a) for x, a in zip(parts, axes, strict=True)])
-    mn = np.minimum.reduce([x.min(axis=a) for x, a in zip(parts, axes, strict=True)])
-    return np.stack((mx, mn), axis=1)
 
 
 def block_responses(
