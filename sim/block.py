@@ -63,6 +63,12 @@ __all__ = [
 # response and the carry's increment; a scan over the N / L blocks (vectorised over cases and
 # modes) gives X; one more small product adds Re(a^i X).  Flops a case and sample:
 # 2 C (L + 2 n) + 4 n (C input channels that are not zero, n visible modes).
+#
+# A block whose input u_b is constant (A_c on channel c: a rail of steps between its joints)
+# has the product sum_c A_c (sum_r [T^T | Gamma^T][(c, r)]): 2 C (L + 2 n) flops a block
+# instead of a sample (see _products_constant).  The results are consumed case by case: Re(a^i X)
+# is added in place by one dgemm (beta = 1) and, for a sweep's metric, only the max and min of
+# the case are kept (extremes), while its samples are still in cache.
 
 #: Samples per block of :func:`block_responses` (flops grow with it, the scan's Python steps
 #: shrink with it).
@@ -80,7 +86,9 @@ def block_flops(n_samples: int, n_modes: int = 4, channels: int = 2, block: int 
     Per sample: ``2 C (L + 2 n)`` for the product of the inputs with ``[T^T | Gamma^T]``,
     ``4 n`` for the carry's output ``Re(a^i X)`` and ``8 n / L`` for the scan (a complex
     multiply-add per mode and block); the sparse impulses (jumps, cut intervals) are not
-    counted.  Default: the 4 visible modes and 2 live channels of a unilateral rail.
+    counted.  Default: the 4 visible modes and 2 live channels of a unilateral rail.  A rail
+    of steps needs about ``2 C (L + 2 n)`` fewer a sample where its blocks are constant (see
+    :func:`_products_constant`); this counts every block as a general one.
     """
     per = 2 * channels * (block + 2 * n_modes) + 4 * n_modes + 8 * n_modes / block
     return int(round(per * n_samples))
