@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from elevib.sim.batch import Basis
+from elevib.sim.batch import Basis, _check_grid
 from elevib.sim.block import block_responses, fill_modal_forms, modal_plans, restrict_plan
 from elevib.sim.excitation import channel_offsets, distribution_signs, make_profile
 from elevib.sim.params import _BY_FIELD, Parameters, _check_number, _check_relations
@@ -193,7 +193,7 @@ def _live_plans(systems, distribution: str, t: np.ndarray):
         not s_.modal.condition <= MAX_MODAL_CONDITION for s_ in fill_modal_forms(many)
     ):
         return None
-    h = float(t[1] - t[0])
+    h = _check_grid(t)  # the step block_responses checks the plans against
     made = {}
     for s_, plan in zip(many, modal_plans(many, h), strict=True):
         if id(s_) not in made:
