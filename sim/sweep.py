@@ -37,7 +37,8 @@ from elevib.sim.solver import ENGINES, time_grid
 #: Sweeps of at least this many points import ``scipy.signal`` for its faster ``lfilter``.
 LFILTER_POINTS = 750
 #: Points whose sampled rails are built and run together in a velocity or spacing sweep (their
-#: arrays, 4 x 20001 samples each by default, stay under glibc's mmap threshold: reused).
+#: arrays, the live rows of 20001 samples each by default, stay under glibc's mmap threshold:
+#: reused).
 RAIL_CHUNK = 32
 
 
