@@ -30,7 +30,14 @@ from elevib.sim.batch import ModalPlan, _check_grid, modal_plan
 from elevib.sim.solver import SampledInput, _foh_weights, _interior_corrections
 from elevib.sim.system import LinearSystem
 
-__all__ = ["BLOCK", "block_flops", "block_responses", "fill_modal_forms", "modal_plans"]
+__all__ = [
+    "BLOCK",
+    "block_flops",
+    "block_responses",
+    "fill_modal_forms",
+    "modal_plans",
+    "restrict_plan",
+]
 
 
 # -- Block engine: many systems and/or many inputs, the recurrence as matrix products -----------
@@ -56,12 +63,21 @@ __all__ = ["BLOCK", "block_flops", "block_responses", "fill_modal_forms", "modal
 # response and the carry's increment; a scan over the N / L blocks (vectorised over cases and
 # modes) gives X; one more small product adds Re(a^i X).  Flops a case and sample:
 # 2 C (L + 2 n) + 4 n (C input channels that are not zero, n visible modes).
+#
+# A block whose input u_b is constant (A_c on channel c: a rail of steps between its joints)
+# has the product sum_c A_c (sum_r [T^T | Gamma^T][(c, r)]): 2 C (L + 2 n) flops a block
+# instead of a sample (see _products_constant).  The results are consumed case by case: Re(a^i X)
+# is added in place by one dgemm (beta = 1) and, for a sweep's metric, only the max and min of
+# the case are kept (extremes), while its samples are still in cache.
 
 #: Samples per block of :func:`block_responses` (flops grow with it, the scan's Python steps
 #: shrink with it).
 BLOCK = 32
 #: Cases computed together by :func:`block_responses` (bounds its temporaries).
 BLOCK_CHUNK = 64
+#: The share of blocks of constant input (on every live channel) from which a chunk's products
+#: treat those blocks apart (:func:`_products_constant`).
+CONSTANT_SHARE = 0.5
 
 
 def block_flops(n_samples: int, n_modes: int = 4, channels: int = 2, block: int = BLOCK) -> int:
@@ -70,7 +86,9 @@ def block_flops(n_samples: int, n_modes: int = 4, channels: int = 2, block: int 
     Per sample: ``2 C (L + 2 n)`` for the product of the inputs with ``[T^T | Gamma^T]``,
     ``4 n`` for the carry's output ``Re(a^i X)`` and ``8 n / L`` for the scan (a complex
     multiply-add per mode and block); the sparse impulses (jumps, cut intervals) are not
-    counted.  Default: the 4 visible modes and 2 live channels of a unilateral rail.
+    counted.  Default: the 4 visible modes and 2 live channels of a unilateral rail.  A rail
+    of steps needs about ``2 C (L + 2 n)`` fewer a sample where its blocks are constant (see
+    :func:`_products_constant`); this counts every block as a general one.
     """
     per = 2 * channels * (block + 2 * n_modes) + 4 * n_modes + 8 * n_modes / block
     return int(round(per * n_samples))
@@ -105,6 +123,26 @@ def modal_plans(systems: Sequence[LinearSystem], h: float, output: str = "a_h") 
             made[id(s)] = modal_plan(s, h, output)
         s.__dict__.setdefault("_plans", {})[key] = made[id(s)]
     return [made[id(s)] for s in systems]
+
+
+def restrict_plan(plan: ModalPlan, channels: np.ndarray) -> ModalPlan:
+    """``plan`` for the inputs ``channels`` only (its input columns restricted, in order).
+
+    With inputs holding those rows only (``sample_rails_many(..., live_only=True)``), the
+    block engine gives the responses of the full inputs whose other rows are zero: they only
+    ever add exact zeros.
+    """
+    from dataclasses import replace
+
+    c = np.asarray(channels)
+    return replace(
+        plan,
+        Gm=np.ascontiguousarray(plan.Gm[:, c]),
+        p_minus=np.ascontiguousarray(plan.p_minus[:, c]),
+        p_plus=np.ascontiguousarray(plan.p_plus[:, c]),
+        d=plan.d[c],
+        e=plan.e[c],
+    )
 
 
 def fill_modal_forms(systems: Sequence[LinearSystem]) -> list[LinearSystem]:
@@ -324,8 +362,9 @@ def _add_rows(target: np.ndarray, rows: np.ndarray, values: np.ndarray) -> None:
     target[rows[start]] += np.add.reduceat(values, start, axis=0)
 
 
-def _block_chunk(plans, inputs, t, x0, L: int) -> np.ndarray:
-    """Responses ``(B, N)`` of one chunk of cases by the block method."""
+def _block_chunk(plans, inputs, t, x0, L: int, extremes: int | None = None) -> np.ndarray:
+    """Responses ``(B, N)`` of one chunk of cases by the block method; with ``extremes``, only
+    their max and min from that sample on, ``(B, 2)`` (see :func:`block_responses`)."""
     B, N = len(plans), t.size
     nb = -(-N // L)
     sp = _stack_plans(plans)
@@ -349,22 +388,17 @@ def _block_chunk(plans, inputs, t, x0, L: int) -> np.ndarray:
     wt, out = _weights(one if shared_s else sp, cols, L)
     # The inputs' blocks (one row of C L samples a block), written once where the GEMM reads them.
     C = cols.size
-    by_block = shared_s  # the layout of the shared-system GEMM below
-    U = np.empty((nb, len(inputs), C, L) if by_block else (len(inputs), nb, C, L))
-    for i, s in enumerate(inputs):
-        _blocks(s.plus, cols, L, U[:, i] if by_block else U[i])
-    # Z[b, i]: in-block response (columns :L) and carry increment (L:, complex pairs) of case i.
-    if shared_u:
-        # One input, many systems: one GEMM against every case's weights side by side.
-        Z = (U[0].reshape(nb, C * L) @ wt.transpose(1, 0, 2).reshape(wt.shape[1], -1)).reshape(
-            nb, B, -1
-        )
-    elif shared_s:
-        Z = (U.reshape(nb * B, C * L) @ wt[0]).reshape(nb, B, -1)
+    # Y[i, b]: in-block response of case i in block b, g[i, b]: its carry increment (complex),
+    # case-major, so that each case's samples are contiguous rows.
+    const = [_constant_blocks(s.plus, cols, L, nb) for s in inputs]
+    if np.mean(const) >= CONSTANT_SHARE:
+        Y, g = _products_constant(inputs, const, cols, wt, L, B, shared_u, shared_s)
     else:
-        Z = np.ascontiguousarray(np.matmul(U.reshape(B, nb, C * L), wt).transpose(1, 0, 2))
-    g = Z[..., L:].view(complex)  # (nb, B, n)
-    Y = Z[..., :L]  # (nb, B, L), a view: everything below adds into Z
+        U = np.empty((len(inputs), nb, C, L))
+        for i, s in enumerate(inputs):
+            _blocks(s.plus, cols, L, U[i])
+        Y, g = _products(U.reshape(len(inputs), nb, C * L), wt, L, B, shared_u, shared_s)
+    g = g.view(complex)  # (B, nb, n)
     # Modal impulses: the initial state, jumps on the grid, cut intervals.
     lam, cm, h = sp["lam"], sp["Cm"], float(sp["h"])
     qs, ds = [], []
@@ -385,33 +419,118 @@ def _block_chunk(plans, inputs, t, x0, L: int) -> np.ndarray:
         delta[first] += np.einsum("bmk,bk->bm", sp["W"], x0)
     eps = cm[cases] * delta
     blk, ps = q // L, q % L
-    rows = blk * B + cases
+    rows = cases * nb + blk
     tab = np.zeros((B, n, 2 * L), complex)
     tab[..., L:] = _powers(lam, h, np.arange(L))  # a^d at L + d, zero for d < 0
     lagidx = L + np.arange(L)[None, :] - ps[:, None]  # (M, L)
     seg = np.einsum("mn,mln->ml", eps, tab[cases[:, None], :, lagidx]).real
-    _add_rows(Y.reshape(nb * B, L), rows, seg)
-    _add_rows(g.reshape(nb * B, n), rows, eps * np.exp(lam[cases] * (h * (L - ps))[:, None]))
-    # The scan over blocks: X_0 = 0, X_b+1 = a^L X_b + g_b.
-    aL = np.exp(lam * (h * L))
+    _add_rows(Y.reshape(B * nb, L), rows, seg)
+    _add_rows(g.reshape(B * nb, n), rows, eps * np.exp(lam[cases] * (h * (L - ps))[:, None]))
+    X = _scan(lam * (h * L), g)
+    # y = Re(a^i X_b) + in-block part, added into Y (B, nb, L) case by case, in place by BLAS
+    # (beta = 1, on the transposes: Y[i].T is Fortran-ordered); X.view(float): Re, Im side by
+    # side.  The extremes of a case are taken right after, while its samples are in cache.
+    Xf = X.view(float)  # (B, nb, 2 n)
+    ext = None if extremes is None else np.empty((B, 2))
+    pad = np.zeros(nb * L) if np.any(sp["e"]) else None  # the feedthrough of the slopes, E u'
+    for i in range(B):
+        _gemm_add(Y[i], Xf[i], out[0 if shared_s else i])
+        if pad is not None:
+            pad[:N] = sp["e"][i] @ inputs[0 if shared_u else i].slope
+            Y[i] += pad.reshape(nb, L)
+        if ext is not None:
+            yi = Y[i].reshape(nb * L)[extremes:N]  # sample j of case i at j (Y is contiguous)
+            ext[i] = yi.max(), yi.min()
+    if ext is not None:
+        return ext
+    return Y.reshape(B, nb * L)[:, :N]
+
+
+def _products(U, wt, L, B, shared_u, shared_s) -> tuple[np.ndarray, np.ndarray]:
+    """The products of the inputs' blocks ``U`` (cases or 1, nb, C L) with the weights ``wt``
+    (systems or 1, C L, L + 2 n): ``Y`` (B, nb, L) and ``g`` (B, nb, 2 n), case by case."""
+    nb, CL = U.shape[1:]
+    cols = [slice(0, L), slice(L, None)]
+    if shared_u:  # one input, many systems: GEMMs per case against the same blocks
+        return tuple(np.matmul(U[0], wt[..., c]) for c in cols)
+    if shared_s:
+        return tuple((U.reshape(B * nb, CL) @ wt[0, :, c]).reshape(B, nb, -1) for c in cols)
+    return tuple(np.matmul(U, wt[..., c]) for c in cols)
+
+
+def _constant_blocks(x: np.ndarray, cols: np.ndarray, L: int, nb: int) -> np.ndarray:
+    """``(nb,)``: True where block ``b`` of the rows ``cols`` of ``x`` (n_in, N) is constant on
+    every channel (exact comparisons; a partial last block is zero padded: not constant)."""
+    N = x.shape[1]
+    changes = np.zeros(nb, bool)
+    for c in cols:
+        j = np.flatnonzero(x[c, 1:] != x[c, :-1])  # samples j and j + 1 differ
+        changes[j[j % L != L - 1] // L] = True  # both in block j // L
+    if N % L:
+        changes[-1] = True
+    return ~changes
+
+
+def _products_constant(inputs, const, cols, wt, L, B, shared_u, shared_s):
+    """:func:`_products` where most blocks hold a constant input (a rail of steps).
+
+    Such a block's product is ``A @ (sum over r of wt[c L + r])``, ``A`` its C values: C
+    multiply-adds per column instead of C L (the same sums with ``A`` factored out: equal up
+    to rounding); the GEMM runs over the other blocks only, gathered from the inputs (no blocks
+    of the whole record are made).
+    """
+    C, nb = cols.size, const[0].size
+    A = np.stack([s.plus[cols, ::L].T for s in inputs])  # (nI, nb, C): each block's first value
+    nc = [np.flatnonzero(~k) for k in const]
+    rows = [_block_rows(s.plus, cols, k, L) for s, k in zip(inputs, nc, strict=True)]
+    wsum = wt.reshape(wt.shape[0], C, L, -1).sum(axis=2)  # (systems or 1, C, L + 2 n)
+    out = []
+    for c in (slice(0, L), slice(L, None)):
+        if shared_u:
+            Z = np.matmul(A[0], wsum[..., c])  # (B, nb, .)
+            Z[:, nc[0]] = np.matmul(rows[0], wt[..., c])
+        elif shared_s:
+            Z = (A.reshape(B * nb, C) @ wsum[0, :, c]).reshape(B, nb, -1)
+            at = np.concatenate([i * nb + k for i, k in enumerate(nc)])
+            Z.reshape(B * nb, -1)[at] = np.concatenate(rows) @ wt[0, :, c]
+        else:
+            Z = np.matmul(A, wsum[..., c])
+            for i in range(B):
+                Z[i, nc[i]] = rows[i] @ wt[i, :, c]
+        out.append(Z)
+    return out[0], out[1]
+
+
+def _block_rows(x: np.ndarray, cols: np.ndarray, blocks: np.ndarray, L: int) -> np.ndarray:
+    """The rows of :func:`_blocks` for ``blocks`` only: (len(blocks), C L), zero padded."""
+    N = x.shape[1]
+    idx = blocks[:, None] * L + np.arange(L)  # (m, L)
+    v = x[cols][:, np.minimum(idx, N - 1)]  # (C, m, L)
+    v[:, idx >= N] = 0.0
+    return v.transpose(1, 0, 2).reshape(blocks.size, cols.size * L)
+
+
+def _gemm_add(c: np.ndarray, a: np.ndarray, b: np.ndarray) -> None:
+    """``c += a @ b`` in place (``c`` and ``a`` C-contiguous; one BLAS dgemm, no temporary)."""
+    from scipy.linalg.blas import dgemm  # already imported with sim.solver's scipy.linalg
+
+    r = dgemm(1.0, b.T, a.T, 1.0, c.T, overwrite_c=True)
+    if not np.shares_memory(r, c):  # f2py made a copy (not expected for contiguous c)
+        c[...] = r.T
+
+
+def _scan(z: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """The carries ``X`` (B, nb, n): ``X_0 = 0``, ``X_b+1 = aL X_b + g_b`` with ``aL = exp(z)``
+    (B, n), block by block (two NumPy operations a block, on every case at once; measured
+    faster than transposing to block-major rows and back, and than a two-level scan)."""
+    B, nb, n = g.shape
+    aL = np.exp(z)
     X = np.empty((B, nb, n), complex)
     X[:, 0] = 0.0
-    acc = np.zeros((B, n), complex)
     for b in range(1, nb):
-        acc *= aL
-        acc += g[b - 1]
-        X[:, b] = acc
-    # y = Re(a^i X_b) + in-block part, as (B, nb, L); X.view(float): Re, Im side by side.
-    if shared_s:
-        y = (X.view(float).reshape(B * nb, 2 * n) @ out[0]).reshape(B, nb, L)
-    else:
-        y = np.matmul(X.view(float), out)
-    y += Y.transpose(1, 0, 2)
-    y = y.reshape(B, nb * L)[:, :N]
-    if np.any(sp["e"]):
-        for i in range(B):
-            y[i] += sp["e"][i] @ inputs[0 if shared_u else i].slope
-    return y
+        np.multiply(X[:, b - 1], aL, out=X[:, b])
+        X[:, b] += g[:, b - 1]
+    return X
 
 
 def block_responses(
@@ -423,6 +542,7 @@ def block_responses(
     reduce: Callable[[np.ndarray], np.ndarray] | None = None,
     block: int = BLOCK,
     chunk: int = BLOCK_CHUNK,
+    extremes: int | None = None,
 ) -> np.ndarray:
     """Exact responses of many cases (systems and/or inputs), the recurrences as GEMMs.
 
@@ -445,11 +565,15 @@ def block_responses(
         Applied to each chunk of responses ``(b, N)``; the results are stacked.
     block, chunk : int
         Samples per block and cases per chunk.
+    extremes : int, optional
+        Return only the max and min of each response over samples ``extremes .. N - 1``,
+        ``(B, 2)``, taken block by block where the responses are formed (no ``(B, N)`` array
+        is made; the numbers are those of the full responses).  Not with ``reduce``.
 
     Returns
     -------
     ndarray
-        ``(B, N)`` responses, or the stacked results of ``reduce``.
+        ``(B, N)`` responses, the stacked results of ``reduce``, or ``(B, 2)`` extremes.
 
     Examples
     --------
@@ -476,6 +600,16 @@ def block_responses(
         raise ValueError(f"{len(sys_list)} systems but {len(u_list)} inputs")
     if block < 2:
         raise ValueError(f"block = {block}: must be >= 2")
+    if extremes is not None:
+        if reduce is not None:
+            raise ValueError("give reduce or extremes, not both")
+        if not 0 <= extremes < t.size:
+            raise ValueError(f"extremes = {extremes}: must be in [0, {t.size - 1}]")
+        start = int(extremes)
+
+        def reduce(y: np.ndarray) -> np.ndarray:  # the fallback's: the same numbers, row by row
+            return np.stack((y[:, start:].max(axis=1), y[:, start:].min(axis=1)), axis=1)
+
     raw = [s for s in sys_list if isinstance(s, LinearSystem)]
     if raw:
         fill_modal_forms(raw)
@@ -503,8 +637,10 @@ def block_responses(
         j = min(i + chunk, B)
         ps = plans * (j - i) if one_s else plans[i:j]
         us = u_list if one_u else u_list[i:j]
-        y = _block_chunk(ps, us, t, None if x0 is None else x0[i:j], block)
-        out.append(y if reduce is None else np.asarray(reduce(y)))
+        y = _block_chunk(ps, us, t, None if x0 is None else x0[i:j], block, extremes)
+        out.append(y if reduce is None or extremes is not None else np.asarray(reduce(y)))
     if not out:
+        if extremes is not None:
+            return np.zeros((0, 2))
         return np.zeros((0, t.size)) if reduce is None else np.zeros(0)
     return np.concatenate(out, axis=0)

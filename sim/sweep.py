@@ -14,8 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from elevib.sim.batch import Basis
-from elevib.sim.block import block_responses, fill_modal_forms
+from elevib.sim.batch import Basis, _check_grid
+from elevib.sim.block import block_responses, fill_modal_forms, modal_plans, restrict_plan
 from elevib.sim.excitation import channel_offsets, distribution_signs, make_profile
 from elevib.sim.params import _BY_FIELD, Parameters, _check_number, _check_relations
 from elevib.sim.rail_samples import sample_rails_many
@@ -37,7 +37,8 @@ from elevib.sim.solver import ENGINES, time_grid
 #: Sweeps of at least this many points import ``scipy.signal`` for its faster ``lfilter``.
 LFILTER_POINTS = 750
 #: Points whose sampled rails are built and run together in a velocity or spacing sweep (their
-#: arrays, 4 x 20001 samples each by default, stay under glibc's mmap threshold: reused).
+#: arrays, the live rows of 20001 samples each by default, stay under glibc's mmap threshold:
+#: reused).
 RAIL_CHUNK = 32
 
 
@@ -165,21 +166,50 @@ def _metrics(
         x0 = [
             initial_state(s_, u, p, excitation, settings) for p, s_ in zip(ps, systems, strict=True)
         ]
-        return block_responses(systems, sampled, t, x0=np.array(x0), reduce=rows)
+        return _block_metrics(systems, sampled, t, np.array(x0), settings)
+    live = _live_plans(shared or systems, distribution, t)
     out = []
     for i in range(0, len(ps), RAIL_CHUNK):
         part, sys_part = ps[i : i + RAIL_CHUNK], systems[i : i + RAIL_CHUNK]
-        inputs, x0 = _point_inputs(part, sys_part, excitation, distribution, amplitude, settings)
-        out.append(block_responses(shared or sys_part, inputs, t, x0=x0, reduce=rows))
+        inputs, x0, restricted = _point_inputs(
+            part, sys_part, excitation, distribution, amplitude, settings, live is not None
+        )
+        if not restricted:
+            engine_part = shared or sys_part
+        else:
+            engine_part = live[0] if shared else live[i : i + RAIL_CHUNK]
+        out.append(_block_metrics(engine_part, inputs, t, x0, settings))
     return np.concatenate(out)
 
 
-def _point_inputs(ps, systems, excitation, distribution, amplitude, settings):
+def _live_plans(systems, distribution: str, t: np.ndarray):
+    """The block engine's plans of ``systems`` (one or a list) for the channels of non-zero
+    sign only (:func:`sim.block.restrict_plan`), or None when every channel is live or a system
+    is nearly defective (the engine runs those case by case: it takes the systems)."""
+    from elevib.sim.solver import MAX_MODAL_CONDITION
+
+    live = np.flatnonzero(distribution_signs(distribution) != 0.0)
+    many = systems if isinstance(systems, list) else [systems]
+    if live.size == 4 or any(
+        not s_.modal.condition <= MAX_MODAL_CONDITION for s_ in fill_modal_forms(many)
+    ):
+        return None
+    h = _check_grid(t)  # the step block_responses checks the plans against
+    made = {}
+    for s_, plan in zip(many, modal_plans(many, h), strict=True):
+        if id(s_) not in made:
+            made[id(s_)] = restrict_plan(plan, live)
+    return [made[id(s_)] for s_ in many]
+
+
+def _point_inputs(ps, systems, excitation, distribution, amplitude, settings, live_only=False):
     """The sampled rails and initial states of points whose rails differ (velocity, spacing).
 
     A piecewise-linear rail from a ``"rest"`` or ``"static"`` start: every point's inputs in one
     vectorised call (:func:`sim.rail_samples.sample_rails_many`, the same numbers as
-    :func:`case_inputs`); else :func:`case_inputs` point by point.
+    :func:`case_inputs`; with ``live_only`` the rows of non-zero sign only); else
+    :func:`case_inputs` point by point.  Returns the inputs, the initial states and whether the
+    inputs hold the live rows only.
     """
     prof = make_profile(excitation, amplitude, ps[0].delta_l, settings.period)
     if getattr(prof, "smooth", False) or settings.initial_state == "periodic":
@@ -188,7 +218,7 @@ def _point_inputs(ps, systems, excitation, distribution, amplitude, settings):
             initial_state(s_, u, p, excitation, settings)
             for (u, _), p, s_ in zip(pairs, ps, systems, strict=True)
         ]
-        return [s_ for _, s_ in pairs], np.array(x0)
+        return [s_ for _, s_ in pairs], np.array(x0), False
     inputs = sample_rails_many(
         prof,
         np.array([channel_offsets(p, settings.lead) for p in ps]),
@@ -196,9 +226,27 @@ def _point_inputs(ps, systems, excitation, distribution, amplitude, settings):
         distribution_signs(distribution),
         settings.duration,
         time_grid(settings.duration, settings.fs),
+        live_only=live_only,
     )
-    x0 = [start_state(s_, u.plus[:, 0], settings) for s_, u in zip(systems, inputs, strict=True)]
-    return inputs, np.array(x0)
+    rows = np.flatnonzero(distribution_signs(distribution) != 0.0) if live_only else slice(None)
+    x0 = []
+    for s_, u in zip(systems, inputs, strict=True):
+        u0 = np.zeros(4)
+        u0[rows] = u.plus[:, 0]  # the other channels are zero
+        x0.append(start_state(s_, u0, settings))
+    return inputs, np.array(x0), live_only
+
+
+def _block_metrics(systems, inputs, t: np.ndarray, x0: np.ndarray, settings: Settings):
+    """:func:`metric` of each case of :func:`block_responses`; the literal one (max - min) from
+    the engine's extremes, taken where it forms the responses (no ``(B, N)`` array)."""
+    start = int(round(settings.skip * settings.fs))
+    if settings.metric == "literal" and settings.weighting == "none" and start < t.size:
+        ext = block_responses(systems, inputs, t, x0=x0, extremes=start)
+        ptp = ext[:, 0] - ext[:, 1]  # peak_to_peak_literal of each case
+        if np.all(np.isfinite(ptp)):  # else a case holds a nan or an inf: metric() says so
+            return ptp
+    return block_responses(systems, inputs, t, x0=x0, reduce=lambda y: _metric_rows(y, settings))
 
 
 def _metric_rows(y: np.ndarray, settings: Settings) -> np.ndarray:
@@ -274,9 +322,15 @@ def _sweep_systems(ps: list[Parameters], settings: Settings) -> list:
 
 
 def _resolution_messages(systems: list, settings: Settings) -> list[str]:
+    """The messages of :func:`resolution_check` of the distinct systems, in order; a system
+    none of whose modes (visible or not) needs more than ``fs`` is skipped (it has none)."""
+    from elevib.sim.run import SAMPLES_PER_PERIOD
+
     seen: dict[str, None] = {}
     for sys_ in {id(s): s for s in systems}.values():
-        seen.update(dict.fromkeys(resolution_check(sys_, settings.fs)))
+        f_max = float(np.max(np.abs(sys_.modal.lam.imag))) / (2 * np.pi)
+        if settings.fs < SAMPLES_PER_PERIOD * f_max:  # the test resolution_check makes per mode
+            seen.update(dict.fromkeys(resolution_check(sys_, settings.fs)))
     return list(seen)
 
 
