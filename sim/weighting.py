@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -150,10 +151,16 @@ def design(w: Weighting, fs: float) -> NDArray[np.float64]:
     ValueError
         If ``fs`` is not a finite number above ``2.5 f2`` (250 Hz).
     """
-    from scipy import signal
-
     if not (isinstance(fs, int | float) and math.isfinite(fs) and fs > 2.5 * w.f2):
         raise ValueError(f"fs = {fs!r} Hz: must be a finite number > {2.5 * w.f2:g} Hz")
+    return _design(w, float(fs)).copy()
+
+
+@lru_cache(maxsize=64)
+def _design(w: Weighting, fs: float) -> NDArray[np.float64]:
+    """:func:`design` of a checked ``fs``, made once per ``(w, fs)`` (shared: callers copy)."""
+    from scipy import signal
+
     rows = []
     for num, den, fp in _factors(w):
         wp = 2 * math.pi * fp
@@ -180,6 +187,9 @@ def apply(a: ArrayLike, fs: float, w: Weighting) -> NDArray[np.float64]:
 
     The amplitude error for a sinusoid at the ISO 8041-1 band centres is below 1 % up to
     100 Hz at any ``fs`` from 200 Hz (tests/test_ride.py states it per rate).
+
+    ``a`` may hold many records of one length, one per row (shape ``(..., N)``): each row is
+    weighted on its own, by the same arithmetic as alone, along the last axis.
     """
     from scipy import signal
 
@@ -188,6 +198,6 @@ def apply(a: ArrayLike, fs: float, w: Weighting) -> NDArray[np.float64]:
         raise ValueError(f"fs = {fs!r} Hz: must be a finite number > 0")
     L = oversampling(fs)
     if L > 1:
-        x = signal.resample_poly(x, L, 1)
-    y = signal.sosfilt(design(w, L * fs), x)
-    return np.ascontiguousarray(y[::L], dtype=np.float64)
+        x = signal.resample_poly(x, L, 1, axis=-1)
+    y = signal.sosfilt(_design(w, float(L * fs)).copy(), x, axis=-1)
+    return np.ascontiguousarray(y[..., ::L], dtype=np.float64)

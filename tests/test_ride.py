@@ -65,6 +65,20 @@ def test_sinusoids_through_the_digital_weighting_give_the_table(fs, name):
         assert abs(ratio - 1) < 0.01, (name, fs, f, ratio)
 
 
+def test_many_records_weighted_at_once_are_each_weighted_alone():
+    """apply() on a (records, N) array weights each row on its own, by the same arithmetic as
+    alone (so == is right: the same floating-point operations in the same order); the cached
+    design is handed out as a copy, equal to a fresh one."""
+    rng = np.random.default_rng(3)
+    x = rng.standard_normal((3, 2001))
+    both = wt.apply(x, 1000.0, wt.WD)
+    for i in range(3):
+        assert np.array_equal(both[i], wt.apply(x[i], 1000.0, wt.WD))
+    sos = wt.design(wt.WD, 4000.0)
+    sos[:] = 0.0
+    assert np.array_equal(wt.design(wt.WD, 4000.0), wt._design.__wrapped__(wt.WD, 4000.0))
+
+
 def test_bilinear_alone_would_fail_iso8041_at_low_rates():
     """Why apply() oversamples: the plain bilinear design at 256 Hz is outside the +-12 %
     tolerance at 63 Hz."""
