@@ -14,19 +14,29 @@ Two targets of :mod:`reports.compute`:
 
 from __future__ import annotations
 
-import os
 import warnings
-from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
 from elevib.sim import _kernels
 from elevib.sim import hertz as hz
+from elevib.sim.batch import simulate_batch
 from elevib.sim.contact_stepper import simulate_many
 from elevib.sim.params import Parameters
-from elevib.sim.run import EXCITATIONS, LIMIT, ResolutionWarning, Settings, metric
+from elevib.sim.run import (
+    EXCITATIONS,
+    LIMIT,
+    ResolutionWarning,
+    Settings,
+    case_rails,
+    case_system,
+    check_budget,
+    check_case,
+    initial_state,
+    metric,
+)
 from elevib.sim.run import response as _response
-from elevib.sim.solver import time_grid
+from elevib.sim.solver import sample_input, time_grid
 from elevib.sim.validity import STATES, contact_loss
 
 DISTRIBUTIONS = ("unilateral", "parallel", "symmetrical")
@@ -121,13 +131,32 @@ def _simulate(p: Parameters, s: Settings, cases, keep=()) -> list[dict]:
     return [_summary(r, s, c in keep) for c, r in zip(cases, rs, strict=True)]
 
 
-def _rail_curve(args) -> dict:
-    """A process-pool task: the curve of one rail model, :data:`NL_AMPLITUDES_MM` and
-    :data:`SMALL_MM` in one stacked integration, ``{H_mm: summary}``."""
-    p, s, ex, keep = args
+#: The rail models integrated together, one stacked integration each (:func:`_rails_curves`):
+#: two stacks of two rails take 0.6x the CPU time of one stack per rail (LSODA's steps and
+#: restarts are shared; the sinusoid, which has no knots, with the triangle, which has few),
+#: and two stacks keep two processes busy under ``make -j2``.  A model not listed gets a stack
+#: of its own.
+NL_STACKS = (("pulsed", "stepped"), ("sinusoidal", "triangular"))
+
+
+def _stacks() -> list[tuple[str, ...]]:
+    """:data:`NL_STACKS` of the known rail models, then any other model alone."""
+    stacks = [st for st in (tuple(ex for ex in st if ex in EXCITATIONS) for st in NL_STACKS) if st]
+    listed = {ex for st in stacks for ex in st}
+    return stacks + [(ex,) for ex in EXCITATIONS if ex not in listed]
+
+
+def _rails_curves(args) -> dict:
+    """A task: the curves of some rail models, :data:`NL_AMPLITUDES_MM` and :data:`SMALL_MM` of
+    each, in one stacked integration: ``{model: {H_mm: summary}}``."""
+    p, s, models, keep = args
     amps = [*NL_AMPLITUDES_MM, SMALL_MM]
-    res = _simulate(p, s, [(ex, a) for a in amps], keep=[(ex, a) for a in keep])
-    return dict(zip(amps, res, strict=True))
+    cases = [(ex, a) for ex in models for a in amps]
+    res = _simulate(p, s, cases, keep=[(ex, a) for ex in models for a in keep.get(ex, ())])
+    n = len(amps)
+    return {
+        ex: dict(zip(amps, res[i * n : (i + 1) * n], strict=True)) for i, ex in enumerate(models)
+    }
 
 
 def _window(t1: float | None, duration: float) -> list[float]:
@@ -160,33 +189,36 @@ def _call(task):
     return func(*args)
 
 
-def _map(tasks: list) -> list:
-    """The values of the ``(func, args)`` tasks, on two processes (in order of submission)."""
-    workers = min(2, os.cpu_count() or 1, len(tasks))
-    if workers <= 1:
-        return [_call(t) for t in tasks]
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        return list(pool.map(_call, tasks))
+def _map(tasks: list, jobs: int | None = None) -> list:
+    """The values of the ``(func, args)`` tasks (in order of submission), on up to ``jobs``
+    processes at a time (default: the ``-j`` of the make that runs this,
+    :func:`reports.parallel.make_jobs`; so one at a time at ``-j1`` or outside make).
+
+    Each task runs in a process forked from this one (``fresh``), so its numbers do not depend
+    on the number of processes nor on which task ran before it (see
+    :func:`reports.parallel.run_all`)."""
+    from elevib.reports.parallel import make_jobs, run_all
+
+    return run_all(_call, tasks, make_jobs() if jobs is None else jobs, fresh=True)
 
 
 def curves(p: Parameters, s: Settings, keep: dict | None = None, extra=()) -> dict[str, dict]:
-    """The nonlinear curves of all rail models (:func:`_rail_curve`, on two processes, the
-    heaviest rails first) and their limit amplitudes (:func:`_limits`): {model: {"by": {H_mm:
-    summary}, "limit_mm": float}}; ``keep`` {model: amplitudes whose series are kept}.
+    """The nonlinear curves of all rail models (:func:`_rails_curves`, one task per stack of
+    :data:`NL_STACKS`, on make's ``-j`` processes) and their limit amplitudes (:func:`_limits`):
+    {model: {"by": {H_mm: summary}, "limit_mm": float}}; ``keep`` {model: amplitudes whose
+    series are kept}.
     ``extra``: more ``(func, args)`` tasks for the pool, run after the curves; their values are
     under the key ``"extra"``."""
     keep = keep or {}
-    order = ("pulsed", "stepped", "sinusoidal", "triangular")
-    models = [ex for ex in order if ex in EXCITATIONS] + [
-        ex for ex in EXCITATIONS if ex not in order
-    ]
-    tasks = [(_rail_curve, ((p, s, ex, keep.get(ex, ())),)) for ex in models]
+    stacks = _stacks()
+    tasks = [(_rails_curves, ((p, s, st, keep),)) for st in stacks]
     values = _map([*tasks, *extra])
-    res = dict(zip(models, values[: len(models)], strict=True))
+    res = {ex: by for v in values[: len(stacks)] for ex, by in v.items()}
+    models = [ex for st in stacks for ex in st]
     pp = {ex: np.array([res[ex][a]["pp"] for a in NL_AMPLITUDES_MM]) for ex in models}
     lim = _limits(p, s, np.asarray(NL_AMPLITUDES_MM), pp)
     out: dict = {ex: {"by": res[ex], "limit_mm": lim[ex]} for ex in models}
-    out["extra"] = values[len(models) :]
+    out["extra"] = values[len(stacks) :]
     return out
 
 
@@ -229,13 +261,38 @@ def linear_limits(p: Parameters, s: Settings, k1: float) -> dict[str, float]:
     }
 
 
+def _linear_metrics(p: Parameters, s: Settings, runs: list[tuple[float, float]]) -> list[dict]:
+    """The metric of the linear model for each ``(k1 [N/m], H [m])`` of ``runs`` and every rail
+    model, ``[{model: metric}]``: what :func:`linear_limits` reads of one response per case,
+    with the rails of each (model, H) built once (``k1`` changes no rail) and the cases of one
+    ``k1`` simulated together (:func:`sim.batch.simulate_batch`, the solver's discretisation)."""
+    t = time_grid(s.duration, s.fs)
+    rails: dict[tuple, tuple] = {}
+    for _, h in runs:
+        for ex in EXCITATIONS:
+            if (ex, h) not in rails:
+                check_case(ex, DISTRIBUTION, h)
+                check_budget(p, ex, s)
+                u = case_rails(p, ex, DISTRIBUTION, h, s)
+                rails[ex, h] = u, sample_input(u, t)
+    out: list[dict] = [{} for _ in runs]
+    for k1 in dict.fromkeys(k for k, _ in runs):
+        system = case_system(p.replace(k1=k1), s)  # the roller modes near 100 Hz: see response
+        idx = [i for i, (k, _) in enumerate(runs) if k == k1]
+        cases = [(i, ex) for i in idx for ex in EXCITATIONS]
+        x0 = [initial_state(system, rails[ex, runs[i][1]][0], p, ex, s) for i, ex in cases]
+        y = simulate_batch(system, [rails[ex, runs[i][1]][1] for i, ex in cases], t, np.array(x0))
+        for (i, ex), row in zip(cases, y, strict=True):
+            out[i][ex] = metric(row, s)
+    return out
+
+
 def _linear_part(p: Parameters, s: Settings, stiff: dict, lin_t: Parameters) -> tuple:
-    """``({stiffness: linear_limits}, {model: metric at SMALL_MM with lin_t})``."""
-    lim = {k: linear_limits(p, s, v) for k, v in stiff.items()}
-    ref = {
-        ex: metric(response(lin_t, ex, DISTRIBUTION, SMALL_MM * 1e-3, s)["a_h"], s)
-        for ex in EXCITATIONS
-    }
+    """``({stiffness: linear_limits}, {model: metric at SMALL_MM with lin_t})``, all the linear
+    responses in one :func:`_linear_metrics`."""
+    runs = [(k1, 1e-3) for k1 in stiff.values()] + [(lin_t.k1, SMALL_MM * 1e-3)]
+    *per_mm, ref = _linear_metrics(p, s, runs)  # lin_t is p with the tangent k1
+    lim = {k: {ex: LIMIT / m[ex] for ex in EXCITATIONS} for k, m in zip(stiff, per_mm, strict=True)}
     return lim, ref
 
 

@@ -67,3 +67,46 @@ def test_a_longer_record_asked_for_later_is_simulated_again():
     ref = response(P, "stepped", "unilateral", 1e-3, long_)["a_h"]
     assert y.size == ref.size
     assert np.max(np.abs(y - ref)) <= 1e-9 * np.max(np.abs(ref))
+
+
+def test_the_nonlinear_stacks_hold_every_rail_model_once():
+    from elevib.reports.compute_contact import _stacks
+
+    flat = [ex for st in _stacks() for ex in st]
+    assert sorted(flat) == sorted(EXCITATIONS)
+
+
+def test_a_stack_of_two_rail_models_is_each_model_alone():
+    """The stacks of the nonlinear target against one stacked integration per rail model: the
+    same curves to the engine's tolerance (tests/test_contact_stepper.py), the same lift-offs;
+    the same values whether the tasks run on one process or two."""
+    from elevib.reports.compute_contact import _map, _rails_curves
+
+    s = Settings(duration=1.0)
+    both = _rails_curves((P, s, ("pulsed", "stepped"), {}))
+    for ex in ("pulsed", "stepped"):
+        alone = _rails_curves((P, s, (ex,), {}))[ex]
+        for h, r in alone.items():
+            assert both[ex][h]["pp"] == pytest.approx(r["pp"], rel=1e-5)
+            assert both[ex][h]["liftoffs"] == r["liftoffs"]
+    tasks = [(_rails_curves, ((P, s, (ex,), {}),)) for ex in ("stepped", "triangular")]
+    one, two = _map(tasks, jobs=1), _map(tasks, jobs=2)
+    assert [v[ex][1.0]["pp"] for v, ex in zip(one, ("stepped", "triangular"), strict=True)] == [
+        v[ex][1.0]["pp"] for v, ex in zip(two, ("stepped", "triangular"), strict=True)
+    ]  # == : each task runs in a process forked from this one, at any number of processes
+
+
+def test_the_linear_part_is_the_single_case_limits():
+    from elevib.reports.compute_contact import SMALL_MM, _linear_part, linear_limits
+
+    s = Settings(duration=2.0)
+    stiff = {"table1": P.k1, "softer": 0.5 * P.k1}
+    lim, ref = _linear_part(P, s, stiff, P.replace(k1=0.5 * P.k1))
+    for name, k1 in stiff.items():
+        want = linear_limits(P, s, k1)
+        for ex in EXCITATIONS:
+            assert lim[name][ex] == pytest.approx(want[ex], rel=1e-9)
+    q = P.replace(k1=0.5 * P.k1)
+    for ex in EXCITATIONS:
+        y = response(q, ex, "unilateral", SMALL_MM * 1e-3, s)["a_h"]
+        assert ref[ex] == pytest.approx(metric(y, s), rel=1e-9)
