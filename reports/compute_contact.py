@@ -37,7 +37,7 @@ from elevib.sim.run import (
 )
 from elevib.sim.run import response as _response
 from elevib.sim.solver import sample_input, time_grid
-from elevib.sim.validity import STATES, contact_loss
+from elevib.sim.validity import STATES, contact_losses
 
 DISTRIBUTIONS = ("unilateral", "parallel", "symmetrical")
 DISTRIBUTION = "unilateral"
@@ -66,6 +66,7 @@ def compute_validity(p: Parameters, s: Settings) -> dict:
     roller: dict = {}
     when: dict = {}
     p0 = None
+    losses = contact_losses(p, EXCITATIONS, DISTRIBUTIONS, tuple(STATES), s)
     for state in STATES:
         for d in (amp, per, roller, when):
             d[state] = {}
@@ -73,7 +74,7 @@ def compute_validity(p: Parameters, s: Settings) -> dict:
             for d in (amp, per, roller, when):
                 d[state][dist] = {}
             for ex in EXCITATIONS:
-                c = contact_loss(p, ex, dist, state, s)
+                c = losses[state, dist, ex]
                 p0 = c.preload
                 finite = np.isfinite(c.amplitude)
                 amp[state][dist][ex] = c.amplitude * 1e3 if finite else None

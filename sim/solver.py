@@ -598,6 +598,43 @@ def simulate(
     return Response(t=t, y=y, names=names, final_state=x_last)
 
 
+def free_response(
+    system: LinearSystem,
+    x0: np.ndarray,
+    t: np.ndarray,
+    outputs: str | tuple[str, ...] | None = None,
+) -> np.ndarray:
+    """Outputs ``C exp(A (t - t[0])) x0`` of the unforced system from each initial state of
+    ``x0`` ``(B, n_states)``: ``(B, n_out, N)``.
+
+    In modal form, ``exp(A t) = V diag(exp(lam t)) V^-1``: each output is
+    ``Re(sum_m (C V)_m weight_m exp(lam_m t) (W x0)_m)`` (one member of each conjugate pair,
+    weight 2), the exponentials evaluated at every sample (no recurrence).  The response of
+    a linear system from ``x0`` to an input is the response from rest plus this.  A nearly
+    defective ``A`` (see :data:`MAX_MODAL_CONDITION`) is run by :func:`simulate` with zero
+    input instead.
+    """
+    t = np.asarray(t, dtype=float)
+    x0 = np.atleast_2d(np.asarray(x0, dtype=float))
+    rows = system.output_index(outputs)
+    mf = system.modal
+    if not mf.condition <= MAX_MODAL_CONDITION:
+        zero = _Knots(
+            np.array([t[0], t[-1]]),
+            np.zeros((system.n_inputs, 2)),
+            np.zeros((system.n_inputs, 2)),
+        )
+        return np.array(
+            [simulate(system, zero, t, x0=x, outputs=outputs, final_state=False).y for x in x0]
+        )
+    cv = (system.C[rows] @ mf.V) * mf.weight[None, :]  # (n_out, n_rep)
+    modal0 = x0 @ mf.W.T  # (B, n_rep)
+    e = np.exp(mf.lam[:, None] * (t - t[0])[None, :])  # (n_rep, N)
+    g = (cv[None, :, :] * modal0[:, None, :]).reshape(-1, mf.lam.size)  # (B n_out, n_rep)
+    y = np.ascontiguousarray(g.real) @ e.real - np.ascontiguousarray(g.imag) @ e.imag
+    return y.reshape(x0.shape[0], rows.size, t.size)
+
+
 def periodic_initial_state(
     system: LinearSystem, u: PiecewiseLinearLike, period: float, fs: float, t_start: float = 0.0
 ) -> np.ndarray:

@@ -14,7 +14,16 @@ f_i(t)``, so the first amplitude at which some ``N_i`` reaches zero is exactly
 
 The maximum is taken over the samples of a record at :data:`FS` (5 kHz: a peak of the 83 Hz
 roller mode is then under-read by at most ``(pi 83 / 5000)^2 / 2 ~ 1.4e-3``; the largest unloading
-of the stepped and pulsed rails comes at a rail jump, which lies on a sample).
+of the stepped and pulsed rails comes at a rail jump, which lies on a sample).  The same maximum
+often recurs (every rail period in the steady state; on rollers 1 and 3 alike for symmetrical
+rails): the roller and time reported are those of the *earliest* sample within :data:`TIE` of
+the maximum (then the lowest roller), not whichever of the equal values rounding made largest.
+
+:func:`contact_losses` gives many cases at once: by linearity the forces of a distribution with
+right-rail factor ``s`` (Eqs. (17)-(19)) are ``F = F_left + s F_right``, the responses to the
+left rail alone and to the right rail alone (the initial states, at rest or periodic, are
+linear in the rails too), so two responses per rail model and state serve all three
+distributions; each force is simulated by :func:`sim.batch.simulate_batch`.
 """
 
 from __future__ import annotations
@@ -34,6 +43,8 @@ FS = 5_000.0
 H_UNIT = 1e-3
 #: "from rest" and "steady" (the exact periodic steady state, no start-up transient).
 STATES = {"rest": "rest", "steady": "periodic"}
+#: Unloadings within this fraction of the largest count as equal to it (see the module doc).
+TIE = 1e-9
 
 
 def preload(p: Parameters) -> float:
@@ -93,11 +104,74 @@ def contact_loss(
     r = response(
         p, excitation, distribution, H_UNIT, s, outputs=("F1", "F2", "F3", "F4"), final_state=False
     )
+    return first_loss(r.y, r.t, preload(p))
+
+
+def first_loss(forces: np.ndarray, t: np.ndarray, p0: float) -> ContactLoss:
+    """The :class:`ContactLoss` of the linear forces ``F1..F4`` (4, N) of a run at ``H_UNIT``.
+
+    The largest unloading ``max(-s_i F_i) / H``; its roller and time: the earliest sample (then
+    the lowest roller) within :data:`TIE` of it.
+    """
     signs = np.asarray(_kernels.CONTACT_SIGNS, dtype=float)[:, None]
-    unload = -signs * r.y / H_UNIT  # N per metre of H
-    k = int(np.argmax(unload))
-    i, j = np.unravel_index(k, unload.shape)
-    per_h = float(unload[i, j])
-    p0 = preload(p)
+    unload = -signs * forces / H_UNIT  # N per metre of H
+    per_h = float(np.max(unload))
+    near = unload >= per_h - TIE * abs(per_h)
+    j = int(np.argmax(np.any(near, axis=0)))  # the earliest such sample
+    i = int(np.argmax(near[:, j]))  # its lowest roller
     amp = p0 / per_h if per_h > 0 else float("inf")
-    return ContactLoss(amp, per_h, int(i) + 1, float(r.t[j]), p0)
+    return ContactLoss(amp, per_h, i + 1, float(t[j]), p0)
+
+
+def contact_losses(
+    p: Parameters,
+    excitations: tuple[str, ...],
+    distributions: tuple[str, ...],
+    states: tuple[str, ...] = tuple(STATES),
+    settings: Settings | None = None,
+) -> dict[tuple[str, str, str], ContactLoss]:
+    """:func:`contact_loss` of every ``(state, distribution, excitation)``, from one simulated
+    run per rail model (the module doc).
+
+    The forces ``F_left`` of the left rail alone from rest are simulated (:func:`sim.run`'s
+    solver); the steady ones add the free response of the periodic initial state
+    (:func:`sim.solver.free_response`); the right rail alone gives the mirror image,
+    ``F_right = F_left`` of rollers (3, 4, 1, 2) (the model is symmetric about the cabin's
+    centre plane: one ``k1, c1, m1`` for all rollers, the shoes of both rails at the same
+    heights; tests/test_report_data.py checks it against a run of the right rail).
+    """
+    from elevib.sim.excitation import DISTRIBUTIONS
+    from elevib.sim.run import case_rails, case_system, check_budget, check_case, initial_state
+    from elevib.sim.solver import free_response, simulate, time_grid
+
+    for state in states:
+        if state not in STATES:
+            raise ValueError(f"state = {state!r}: must be one of {', '.join(STATES)}")
+    for ex in excitations:
+        for dist in distributions:
+            check_case(ex, dist, H_UNIT)
+    base = (settings or Settings()).replace(fs=FS, initial_state="rest")
+    t = time_grid(base.duration, base.fs)
+    system = case_system(p, base)
+    outputs = ("F1", "F2", "F3", "F4")
+    mirror = [2, 3, 0, 1]
+    p0 = preload(p)
+    out = {}
+    for ex in excitations:
+        s_rest = base
+        s_steady = base.replace(initial_state=STATES["steady"])
+        check_budget(p, ex, s_steady if "steady" in states else s_rest, len(outputs))
+        u = case_rails(p, ex, "unilateral", H_UNIT, s_steady if "steady" in states else s_rest)
+        x_rest = initial_state(system, u, p, ex, s_rest)
+        rest = simulate(system, u, t, x0=x_rest, outputs=outputs, final_state=False).y
+        left = {"rest": rest}
+        if "steady" in states:
+            x_steady = initial_state(system, u, p, ex, s_steady)
+            left["steady"] = rest + free_response(system, (x_steady - x_rest)[None], t, outputs)[0]
+        for state in states:
+            y = left[state]
+            for dist in distributions:
+                f = DISTRIBUTIONS[dist]
+                forces = y if f == 0.0 else y + f * y[mirror]
+                out[state, dist, ex] = first_loss(forces, t, p0)
+    return out

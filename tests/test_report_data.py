@@ -110,3 +110,57 @@ def test_the_linear_part_is_the_single_case_limits():
     for ex in EXCITATIONS:
         y = response(q, ex, "unilateral", SMALL_MM * 1e-3, s)["a_h"]
         assert ref[ex] == pytest.approx(metric(y, s), rel=1e-9)
+
+
+@pytest.mark.parametrize(
+    ("params", "lead"), [(P, "top"), (P.with_spacing(4.1).replace(k1=2.0 * P.k1), "bottom")]
+)
+def test_contact_losses_at_once_are_each_case_alone(params, lead):
+    """All distributions from the left rail's run (the right rail as its mirror image, the
+    steady state as rest + free response) against a run of each case with its own rails."""
+    from elevib.sim.validity import STATES, contact_loss, contact_losses
+
+    s = Settings(duration=2.0, lead=lead)
+    dists = ("unilateral", "parallel", "symmetrical")
+    many = contact_losses(params, EXCITATIONS, dists, tuple(STATES), s)
+    for state in STATES:
+        for dist in dists:
+            for ex in EXCITATIONS:
+                one = contact_loss(params, ex, dist, state, s)
+                got = many[state, dist, ex]
+                assert got.per_H == pytest.approx(one.per_H, rel=1e-9, abs=1e-6)
+                if one.per_H > 1e-6:  # (below: no unloading, a maximum of rounding noise)
+                    assert (got.roller, got.time) == (one.roller, one.time), (state, dist, ex)
+
+
+def test_the_first_loss_is_the_earliest_of_equal_maxima():
+    from elevib.sim.validity import H_UNIT, first_loss
+
+    t = np.arange(6) / 10.0
+    f = np.zeros((4, 6))
+    f[2, 1] = 5.0  # roller 3 unloaded (s = -1: +F unloads) at t = 0.1
+    f[0, 4] = -5.0 * (1 + 1e-13)  # roller 1 by a rounding more at t = 0.4
+    c = first_loss(f * H_UNIT, t, 100.0)
+    assert (c.roller, c.time) == (3, 0.1)
+    assert c.per_H == pytest.approx(5.0, rel=1e-12)
+    assert c.amplitude == pytest.approx(20.0, rel=1e-12)
+    f[0, 4] = -6.0  # now clearly larger
+    assert (first_loss(f * H_UNIT, t, 100.0).roller, first_loss(f * H_UNIT, t, 100.0).time) == (
+        1,
+        0.4,
+    )
+
+
+def test_free_response_is_the_unforced_solver():
+    from elevib.sim.excitation import PiecewiseLinear
+    from elevib.sim.run import case_system
+    from elevib.sim.solver import free_response, simulate, time_grid
+
+    system = case_system(P, Settings())
+    t = time_grid(1.0, 2000.0)
+    x0 = np.random.default_rng(5).normal(scale=1e-3, size=(2, system.n_states))
+    got = free_response(system, x0, t, ("a_h", "F1"))
+    zero = PiecewiseLinear(np.array([0.0, 1.0]), np.zeros((4, 2)), np.zeros((4, 2)))
+    for k in range(2):
+        ref = simulate(system, zero, t, x0=x0[k], outputs=("a_h", "F1")).y
+        assert np.max(np.abs(got[k] - ref)) <= 1e-10 * np.max(np.abs(ref))
