@@ -343,7 +343,8 @@ def bench_hertz() -> dict:
     ``solve_ivp`` DOP853 baseline with event location at every step (the same equations,
     rtol 1e-8) on the stepped case.  Then the nonlinear curves of Fig. 10 (4 rails x the
     amplitudes drawn, plus the small-amplitude check and the limit refinements) as the
-    ``nonlinear`` target runs them, on two processes: wall and CPU time (children included)."""
+    ``nonlinear`` target runs them, on make's ``-j`` processes: wall and CPU time (children
+    included)."""
     from elevib.reports.compute_contact import NL_AMPLITUDES_MM, curves
     from elevib.sim import hertz as hz
     from elevib.sim.params import load_parameters
@@ -481,7 +482,7 @@ def _print_table(r: dict) -> None:
             f"{h['slowest_single_cpu_s']:.2f} s CPU | <= 0.5 s |"
         )
         lines.append(
-            f"| Hertz, Fig. 10 curves ({h['fig10_responses']} responses + limits, 2 processes, "
+            f"| Hertz, Fig. 10 curves ({h['fig10_responses']} responses + limits, make's -j, "
             f"CPU {h['fig10_curves_cpu_s']:.1f} s) | {h['fig10_curves_s']:.1f} s | <= 30 s |"
         )
     if "cli" in r:
