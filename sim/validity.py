@@ -19,11 +19,14 @@ often recurs (every rail period in the steady state; on rollers 1 and 3 alike fo
 rails): the roller and time reported are those of the *earliest* sample within :data:`TIE` of
 the maximum (then the lowest roller), not whichever of the equal values rounding made largest.
 
-:func:`contact_losses` gives many cases at once: by linearity the forces of a distribution with
-right-rail factor ``s`` (Eqs. (17)-(19)) are ``F = F_left + s F_right``, the responses to the
-left rail alone and to the right rail alone (the initial states, at rest or periodic, are
-linear in the rails too), so two responses per rail model and state serve all three
-distributions; each force is simulated by :func:`sim.batch.simulate_batch`.
+:func:`contact_losses` gives many cases from one run per rail model.  By linearity the forces
+of a distribution with right-rail factor ``s`` (Eqs. (17)-(19)) are ``F = F_left + s F_right``,
+the responses to the left rail alone and to the right rail alone (the initial states, at rest
+or periodic, are linear in the rails too); the right rail alone gives the mirror image of the
+left one, ``F_right = F_left`` of rollers (3, 4, 1, 2) (the model is symmetric about the
+cabin's centre plane: one ``k1, c1, m1`` for all rollers, the shoes of both rails at the same
+heights); and the steady state is the run from rest plus the free response of the difference of
+the two initial states (:func:`sim.solver.free_response`).
 """
 
 from __future__ import annotations
@@ -131,47 +134,38 @@ def contact_losses(
     settings: Settings | None = None,
 ) -> dict[tuple[str, str, str], ContactLoss]:
     """:func:`contact_loss` of every ``(state, distribution, excitation)``, from one simulated
-    run per rail model (the module doc).
-
-    The forces ``F_left`` of the left rail alone from rest are simulated (:func:`sim.run`'s
-    solver); the steady ones add the free response of the periodic initial state
-    (:func:`sim.solver.free_response`); the right rail alone gives the mirror image,
-    ``F_right = F_left`` of rollers (3, 4, 1, 2) (the model is symmetric about the cabin's
-    centre plane: one ``k1, c1, m1`` for all rollers, the shoes of both rails at the same
-    heights; tests/test_report_data.py checks it against a run of the right rail).
-    """
+    run per rail model, the left rail alone from rest (the module doc; tests/test_report_data.py
+    holds every case against a run of its own rails)."""
     from elevib.sim.excitation import DISTRIBUTIONS
-    from elevib.sim.run import case_rails, case_system, check_budget, check_case, initial_state
-    from elevib.sim.solver import free_response, simulate, time_grid
+    from elevib.sim.run import case_rails, case_system, initial_state
+    from elevib.sim.solver import free_response
 
     for state in states:
         if state not in STATES:
             raise ValueError(f"state = {state!r}: must be one of {', '.join(STATES)}")
-    for ex in excitations:
-        for dist in distributions:
-            check_case(ex, dist, H_UNIT)
     base = (settings or Settings()).replace(fs=FS, initial_state="rest")
-    t = time_grid(base.duration, base.fs)
-    system = case_system(p, base)
     outputs = ("F1", "F2", "F3", "F4")
     mirror = [2, 3, 0, 1]
+    system = case_system(p, base)
     p0 = preload(p)
     out = {}
     for ex in excitations:
-        s_rest = base
-        s_steady = base.replace(initial_state=STATES["steady"])
-        check_budget(p, ex, s_steady if "steady" in states else s_rest, len(outputs))
-        u = case_rails(p, ex, "unilateral", H_UNIT, s_steady if "steady" in states else s_rest)
-        x_rest = initial_state(system, u, p, ex, s_rest)
-        rest = simulate(system, u, t, x0=x_rest, outputs=outputs, final_state=False).y
-        left = {"rest": rest}
+        for dist in distributions:
+            if dist not in DISTRIBUTIONS:
+                raise ValueError(
+                    f"distribution = {dist!r}: must be one of {', '.join(DISTRIBUTIONS)}"
+                )
+        r = response(p, ex, "unilateral", H_UNIT, base, outputs, system, final_state=False)
+        left = {"rest": r.y}
         if "steady" in states:
-            x_steady = initial_state(system, u, p, ex, s_steady)
-            left["steady"] = rest + free_response(system, (x_steady - x_rest)[None], t, outputs)[0]
+            # the rails over one period (all the periodic start needs), both starts from them
+            steady = base.replace(initial_state="periodic", duration=2.0 / FS, skip=0.0)
+            u = case_rails(p, ex, "unilateral", H_UNIT, steady)
+            dx = initial_state(system, u, p, ex, steady) - initial_state(system, u, p, ex, base)
+            left["steady"] = r.y + free_response(system, dx[None], r.t, outputs)[0]
         for state in states:
-            y = left[state]
             for dist in distributions:
                 f = DISTRIBUTIONS[dist]
-                forces = y if f == 0.0 else y + f * y[mirror]
-                out[state, dist, ex] = first_loss(forces, t, p0)
+                y = left[state]
+                out[state, dist, ex] = first_loss(y if f == 0.0 else y + f * y[mirror], r.t, p0)
     return out
