@@ -50,6 +50,7 @@ from elevib.sim.weighting import apply as weighting_apply
 
 __all__ = [
     "GBT10058_LIMITS",
+    "ZERO_TOL",
     "Metrics",
     "MetricDefinition",
     "a95",
@@ -172,14 +173,24 @@ def peak_to_peak_literal(a: ArrayLike) -> float:
 # ---------------------------------------------------------------------------
 
 
+#: Samples of magnitude at most this fraction of a record's largest count as zero when zero
+#: crossings are found.  A simulated record that starts from rest begins with round-off (a few
+#: 1e-23 m/s^2 against peaks of 1e-1); its sign is arbitrary, yet it would decide whether the first
+#: real half-wave is an edge (excluded) or bounded by a "crossing" (counted), and so move an A95.
+#: No instrument resolves 1e-12 of its range, so measured records are unaffected.
+ZERO_TOL = 1e-12
+
+
 def _half_waves(arr: FloatArray, include_edges: bool) -> tuple[NDArray[np.intp], FloatArray]:
     """Indices and signed values of the peak of every half-wave of ``arr``.
 
     A half-wave is a maximal run of non-zero samples of one sign in the
-    sequence of non-zero samples (exact zeros are skipped).  Its peak is the
-    sample of largest magnitude, the first one on a tie.
+    sequence of non-zero samples (zeros are skipped: exact zeros, and samples
+    within :data:`ZERO_TOL` of the record's largest magnitude).  Its peak is
+    the sample of largest magnitude, the first one on a tie.
     """
-    nz = np.flatnonzero(arr != 0.0)
+    top = float(np.max(np.abs(arr))) if arr.size else 0.0
+    nz = np.flatnonzero(np.abs(arr) > ZERO_TOL * top)
     if nz.size == 0:
         return np.empty(0, dtype=np.intp), np.empty(0, dtype=np.float64)
     sign = np.sign(arr[nz])
@@ -228,7 +239,8 @@ def zero_crossing_peaks(a: ArrayLike, *, include_edges: bool = False) -> FloatAr
     and fixed here:
 
     * **Zero crossing**: a change of sign between two *non-zero* samples.
-      Samples exactly equal to 0 belong to no half-wave and never split one:
+      Samples equal to 0 (or within :data:`ZERO_TOL` of the record's largest
+      magnitude: round-off) belong to no half-wave and never split one:
       ``+, 0, +`` is one half-wave (a touch, not a crossing) and ``+, 0, -``
       is one crossing.  An all-zero record has no peaks.
     * **Peak**: the sample of largest magnitude in the half-wave, with its

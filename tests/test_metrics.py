@@ -403,3 +403,19 @@ def test_crossing_from_simulated_sweep():
 def test_bad_inputs(call, name):
     with pytest.raises(ValueError, match=rf"^{name}:"):
         call()
+
+
+@pytest.mark.parametrize("first", [1.8e-23, -1.8e-23, 0.0])
+def test_round_off_at_the_start_does_not_decide_the_first_half_wave(first):
+    """A record from rest begins with round-off of arbitrary sign; it must not turn the first
+    real half-wave into a counted one (or not) and so move the A95 and the maximum."""
+    t = np.arange(4000) / 1000.0
+    a = -0.1 * np.sin(2 * np.pi * 2.1 * t) * np.exp(-0.3 * t) + 0.02 * np.sin(2 * np.pi * 7 * t)
+    a[0] = first
+    ref = a.copy()
+    ref[0] = 0.0
+    assert mt.a95(a) == mt.a95(ref)  # exact: the same half-waves, the same samples
+    assert mt.max_peak_to_peak(a) == mt.max_peak_to_peak(ref)
+    b = ref.copy()
+    b[0] = 1e-3  # a real sample is a sample
+    assert len(mt.zero_crossing_peaks(b)) == len(mt.zero_crossing_peaks(ref)) + 1
