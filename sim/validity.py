@@ -110,6 +110,10 @@ def contact_loss(
     return first_loss(r.y, r.t, preload(p))
 
 
+#: An unloading below this fraction of the largest tyre force is round-off: no unloading.
+NO_UNLOADING = 1e-9
+
+
 def first_loss(forces: np.ndarray, t: np.ndarray, p0: float) -> ContactLoss:
     """The :class:`ContactLoss` of the linear forces ``F1..F4`` (4, N) of a run at ``H_UNIT``.
 
@@ -122,7 +126,9 @@ def first_loss(forces: np.ndarray, t: np.ndarray, p0: float) -> ContactLoss:
     near = unload >= per_h - TIE * abs(per_h)
     j = int(np.argmax(np.any(near, axis=0)))  # the earliest such sample
     i = int(np.argmax(near[:, j]))  # its lowest roller
-    amp = p0 / per_h if per_h > 0 else float("inf")
+    # An unloading at round-off level of the forces is none (it would give a huge finite H_loss).
+    none = per_h <= NO_UNLOADING * float(np.max(np.abs(forces))) / H_UNIT
+    amp = float("inf") if none else p0 / per_h
     return ContactLoss(amp, per_h, i + 1, float(t[j]), p0)
 
 

@@ -164,3 +164,16 @@ def test_free_response_is_the_unforced_solver():
     for k in range(2):
         ref = simulate(system, zero, t, x0=x0[k], outputs=("a_h", "F1")).y
         assert np.max(np.abs(got[k] - ref)) <= 1e-10 * np.max(np.abs(ref))
+
+
+def test_an_unloading_at_round_off_level_is_none():
+    """Rails that never unload a tyre give H_loss = inf, not the preload over rounding noise."""
+    from elevib.sim.validity import H_UNIT, first_loss
+
+    t = np.arange(5) / 10.0
+    signs = np.array([1.0, 1.0, -1.0, -1.0])[:, None]  # sim._kernels.CONTACT_SIGNS
+    f = signs * np.full((4, 5), 300.0)  # every tyre pressed harder throughout
+    f[1, 2] = -1e-12  # roller 2 unloaded by round-off
+    assert first_loss(f * H_UNIT, t, 100.0).amplitude == float("inf")
+    f[1, 2] = -3.0  # a real unloading
+    assert first_loss(f * H_UNIT, t, 100.0).amplitude == pytest.approx(100.0 / 3.0, rel=1e-12)
