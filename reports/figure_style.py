@@ -17,6 +17,7 @@ from typing import Any
 
 import matplotlib
 import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from elevib.reports.io import write_bytes
@@ -72,6 +73,9 @@ _DOCTYPE = re.compile(rb"<!DOCTYPE[^>]*>\s*")
 SVG_METADATA = {"Date": None, "Creator": None, "Format": None, "Type": None}
 PNG_METADATA = {"Software": None}
 
+#: rc under which ``set_layout_engine(None)`` means no engine at all (not the rc's default).
+_NO_LAYOUT = {"figure.autolayout": False, "figure.constrained_layout.use": False}
+
 #: Space above the largest value of a curve, as a fraction of it.
 HEADROOM = 1.08
 
@@ -88,7 +92,7 @@ def _styled(func: Callable[[Path], Figure]) -> Callable[[Path], Figure]:
     return wrapper
 
 
-def _freeze_layout(fig: Figure, passes: int = 2) -> Figure:
+def _freeze_layout(fig: Figure, passes: int | None = None) -> Figure:
     """Run the constrained layout a fixed number of times, then switch the layout engine off.
 
     Constrained layout starts from the current positions, so its result depends on how often
@@ -96,23 +100,36 @@ def _freeze_layout(fig: Figure, passes: int = 2) -> Figure:
     and the second draw).  Freezing it once, right after building, makes every later save
     (PNG or SVG, first or tenth) use the same positions: the bytes depend on the data only.
 
-    Each pass runs the layout engine alone (what ``fig.draw_without_rendering()`` runs before
-    drawing every artist with a null renderer): the positions, and so the saved bytes, are the
-    same, for ~15 % less CPU in the figures process.  A figure without a layout engine has
-    nothing to freeze.
+    ``passes`` defaults to two for a figure with secondary axes (Figs. 11 and 13: the second
+    pass moves the axes by up to 7 px) and one otherwise (a second pass moves nothing by more
+    than 0.01 px there; each pass costs 25-150 ms).  Each pass runs the layout engine alone
+    (what ``fig.draw_without_rendering()`` runs before drawing every artist with a null
+    renderer).  A figure without a layout engine has nothing to freeze.
     """
     engine = fig.get_layout_engine()
     if engine is None:
         return fig
+    if passes is None:
+        passes = 2 if any(ax.child_axes for ax in fig.axes) else 1
     for _ in range(passes):
         engine.execute(fig)
-    fig.set_layout_engine("none")
+    # None, not "none": "none" leaves a placeholder engine, and savefig draws the whole figure
+    # once more (all of it but the pixels) before every save whenever a figure has an engine.
+    with matplotlib.rc_context(_NO_LAYOUT):
+        fig.set_layout_engine(None)
     return fig
 
 
 def _figure(size: tuple[float, float] = SIZE) -> Figure:
-    """A new figure with constrained layout (not registered with pyplot)."""
-    return Figure(figsize=size, dpi=DPI, layout="constrained")
+    """A new figure with constrained layout (not registered with pyplot), on an Agg canvas.
+
+    With its own Agg canvas the figure keeps one renderer (a bare :class:`Figure` makes a new
+    one for every layout pass and every save), and with it matplotlib's cache of text extents:
+    the layout and the PNG measure each text once.
+    """
+    fig = Figure(figsize=size, dpi=DPI, layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig
 
 
 def _limit_line(ax) -> None:
