@@ -15,12 +15,13 @@ rendered by matplotlib's mathtext).  The horizontal layout is a sketch, not to s
 from __future__ import annotations
 
 import io
+import re
+from collections.abc import Iterable
 from functools import cache
 from pathlib import Path
 
 import matplotlib
 import numpy as np
-import sympy as sp
 from matplotlib.figure import Figure
 from matplotlib.patches import Arc, Circle, FancyArrowPatch, Rectangle
 
@@ -89,18 +90,34 @@ def _arrow(ax, xy0, xy1, color="k", lw=1.1, ls="-", text=None, off=(0, 0.06), **
         ax.text(xy1[0] + off[0], xy1[1] + off[1], text, color=color, fontsize=8.5, **kw)
 
 
+#: ``(kind, coefficient, between, shoe)`` of one element, ``between`` "rail-roller" or
+#: "roller-cabin".
+Element = tuple[str, str, str, int]
+
+
+def _element(name: str, kind: str, coefficient: str, ends: Iterable[str]) -> Element:
+    between = "rail-roller" if "rail" in set(ends) else "roller-cabin"
+    return (kind, coefficient, between, int(name.split()[-1]))
+
+
 @cache
-def _model_elements() -> tuple[tuple[str, str, str, int], ...]:
-    """``(kind, coefficient, between, shoe)`` of every element of the derived 6-DOF model, with
-    ``between`` "rail-roller" or "roller-cabin"."""
+def _model_elements() -> tuple[Element, ...]:
+    """The elements of the derived 6-DOF model (:func:`derivation.model.build_model`, SymPy)."""
     from elevib.derivation.model import build_model
 
+    return tuple(
+        _element(e.name, e.kind, str(e.coefficient), (e.body_a or "rail", e.body_b or "rail"))
+        for e in build_model().elements
+    )
+
+
+def derived_elements(derivation: dict) -> tuple[Element, ...]:
+    """The same elements read from ``derivation.json`` (:mod:`reports.derivation_doc`, written
+    from :func:`derivation.model.build_model`), without importing SymPy (~0.45 s)."""
     out = []
-    for e in build_model().elements:
-        shoe = int(e.name.split()[-1])
-        ends = {e.body_a or "rail", e.body_b or "rail"}
-        between = "rail-roller" if "rail" in ends else "roller-cabin"
-        out.append((e.kind, str(e.coefficient), between, shoe))
+    for e in derivation["elements"]:
+        coefficient = re.sub(r"[_{}]", "", e["coefficient"]["latex"])  # "k_{1}" -> "k1"
+        out.append(_element(e["name"], e["kind"], coefficient, e["between"]))
     return tuple(out)
 
 
@@ -109,8 +126,12 @@ def _sub(name: str) -> str:
     return f"${name[0]}_{name[1:]}$"
 
 
-def model_sketch(l1: float, l2: float) -> Figure:
-    """The 6-DOF model of Fig. 2: cabin, rollers 1-4, springs, dampers, rails, coordinates."""
+def model_sketch(l1: float, l2: float, elements: tuple[Element, ...] | None = None) -> Figure:
+    """The 6-DOF model of Fig. 2: cabin, rollers 1-4, springs, dampers, rails, coordinates.
+
+    ``elements``: the model's elements (:func:`derived_elements`); default: derived here.
+    """
+    elements = _model_elements() if elements is None else elements
     fig = _figure((6.5, 6.2))
     ax = fig.add_axes((0.02, 0.02, 0.96, 0.9))
     zmin, zmax = -l2 - 0.9, l1 + 0.9
@@ -163,13 +184,13 @@ def model_sketch(l1: float, l2: float) -> Figure:
         ax.text(xd + 0.07, (z0 + z1) / 2, lab, va="center", fontsize=9.5)
     # the elements of the derived model, each drawn where its ends are
     drawn = set()
-    for _kind, _coef, between, shoe in _model_elements():
+    for _kind, _coef, between, shoe in elements:
         key = (between, shoe)
         if key in drawn:
             continue
         drawn.add(key)
         sg, z = SIDE[shoe], z_of[shoe]
-        names = {k for kd, k, b, s in _model_elements() if b == between and s == shoe}
+        names = {k for kd, k, b, s in elements if b == between and s == shoe}
         spring = next(k for k in names if k.startswith("k"))
         damper = next(k for k in names if k.startswith("c"))
         if between == "roller-cabin":
@@ -227,6 +248,8 @@ def model_sketch(l1: float, l2: float) -> Figure:
 
 def _force_labels() -> dict[tuple[str, int], str]:
     """Mathtext of each element's force on the roller end, from the linearized elongation."""
+    import sympy as sp
+
     from elevib.derivation.model import build_model, elongation, equilibrium, q, u
 
     model = build_model()

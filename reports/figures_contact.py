@@ -9,6 +9,8 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from elevib.reports.figure_style import (
+    EXCITATIONS,
+    LIMIT,
     MODEL_COLORS,
     _figure,
     _note,
@@ -16,17 +18,18 @@ from elevib.reports.figure_style import (
     envelope,
 )
 from elevib.reports.io import read_csv, read_json
-from elevib.sim.run import EXCITATIONS, LIMIT
 
 # --- the contact section: Hertz model with lift-off, and where the linear model holds --------
 
 
-def _contact_data(data_dir: Path) -> tuple[dict, dict, dict] | None:
-    """``(validity, nonlinear, nonlinear series)`` when the contact targets were computed."""
+def _contact_data(data_dir: Path, series: bool = False) -> tuple[dict, dict, dict | None] | None:
+    """``(validity, nonlinear, nonlinear series)`` when the contact targets were computed; the
+    series (a long CSV) only if asked for, else ``None``."""
     v, n = data_dir / "validity.json", data_dir / "nonlinear.json"
     if not (v.exists() and n.exists()):
         return None
-    return read_json(v), read_json(n), read_csv(data_dir / "nonlinear_series.csv")
+    s = read_csv(data_dir / "nonlinear_series.csv") if series else None
+    return read_json(v), read_json(n), s
 
 
 def _loss_amplitude(validity: dict, ex: str) -> float | None:

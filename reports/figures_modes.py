@@ -254,9 +254,12 @@ def plot_frf(data_dir: Path) -> Figure:
 def plot_model_sketch(data_dir: Path) -> Figure:
     """The 6-DOF model drawn from the derived model (:func:`reports.drawings.model_sketch`).
 
-    Reads ``modes.json`` (for ``l1``, ``l2``).
+    Reads ``modes.json`` (for ``l1``, ``l2``) and, when it is there, ``derivation.json`` (the
+    model's elements as derived, without importing SymPy; else they are derived here).
     """
-    from elevib.reports.drawings import model_sketch
+    from elevib.reports.drawings import derived_elements, model_sketch
 
     d = read_json(data_dir / "modes.json")
-    return model_sketch(d["l1"], d["l2"])
+    derivation = data_dir / "derivation.json"
+    elements = derived_elements(read_json(derivation)) if derivation.exists() else None
+    return model_sketch(d["l1"], d["l2"], elements)

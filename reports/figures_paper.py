@@ -142,7 +142,7 @@ def plot_fig9(data_dir: Path) -> Figure:
     models = _models(d["pp"])
     cmap = matplotlib.colormaps["viridis"]
     colors = [cmap(0.9 * i / max(len(amps) - 1, 1)) for i in range(len(amps))]
-    nl = _contact_data(data_dir)
+    nl = _contact_data(data_dir, series=True)
     fig = _figure((6.5, 7.4) if nl else (6.5, 5.6))
     grid = fig.subplots(3 if nl else 2, 2, sharex=True, sharey=True)
     axes = grid[:2]

@@ -9,6 +9,7 @@ from matplotlib.figure import Figure
 
 from elevib.reports.figure_style import (
     HEADROOM,
+    LIMIT,
     MODEL_COLORS,
     PP_LABEL,
     _figure,
@@ -20,7 +21,6 @@ from elevib.reports.figure_style import (
 )
 from elevib.reports.figures_contact import _contact_data, _fig10_hertz
 from elevib.reports.io import read_json
-from elevib.sim.run import LIMIT
 
 # --- Figs. 10-14: sweeps of the maximum peak-to-peak value -------------------------------------
 
