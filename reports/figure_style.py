@@ -77,6 +77,9 @@ ENVELOPE_BINS = 1500
 _DOCTYPE = re.compile(rb"<!DOCTYPE[^>]*>\s*")
 SVG_METADATA = {"Date": None, "Creator": None, "Format": None, "Type": None}
 PNG_METADATA = {"Software": None}
+#: zlib level 3, not Pillow's 6: the report's PNGs take 30 % less time to encode (0.29 s
+#: instead of 0.42 s for all of them) and 3.7 % more space (1.78 MB instead of 1.72 MB).
+PNG_OPTIONS = {"compress_level": 3}
 
 #: rc under which ``set_layout_engine(None)`` means no engine at all (not the rc's default).
 _NO_LAYOUT = {"figure.autolayout": False, "figure.constrained_layout.use": False}
@@ -105,9 +108,11 @@ def _freeze_layout(fig: Figure, passes: int | None = None) -> Figure:
     and the second draw).  Freezing it once, right after building, makes every later save
     (PNG or SVG, first or tenth) use the same positions: the bytes depend on the data only.
 
-    ``passes`` defaults to two for a figure with secondary axes (Figs. 11 and 13: the second
-    pass moves the axes by up to 7 px) and one otherwise (a second pass moves nothing by more
-    than 0.01 px there; each pass costs 25-150 ms).  Each pass runs the layout engine alone
+    ``passes`` defaults to two for a figure with a labelled secondary axis (Figs. 11-13: the
+    label is placed from the parent's position before the pass, so the second pass moves Fig.
+    11 by 7 px) and one otherwise (a second pass moves nothing by more than 0.06 px there, the
+    FRF's unlabelled notch ticks included; a pass costs 25-150 ms).  Each pass runs the layout
+    engine alone
     (what ``fig.draw_without_rendering()`` runs before drawing every artist with a null
     renderer).  A figure without a layout engine has nothing to freeze.
     """
@@ -115,7 +120,8 @@ def _freeze_layout(fig: Figure, passes: int | None = None) -> Figure:
     if engine is None:
         return fig
     if passes is None:
-        passes = 2 if any(ax.child_axes for ax in fig.axes) else 1
+        labelled = (c.get_xlabel() or c.get_ylabel() for ax in fig.axes for c in ax.child_axes)
+        passes = 2 if any(labelled) else 1
     for _ in range(passes):
         engine.execute(fig)
     # None, not "none": "none" leaves a placeholder engine, and savefig draws the whole figure
@@ -228,9 +234,10 @@ def figure_bytes(fig: Figure, fmt: str) -> bytes:
         raise ValueError(f"format {fmt!r}: must be png or svg")
     buf = io.BytesIO()
     with matplotlib.rc_context(STYLE):
-        fig.savefig(
-            buf, format=fmt, dpi=DPI, metadata=PNG_METADATA if fmt == "png" else SVG_METADATA
-        )
+        if fmt == "png":
+            fig.savefig(buf, format=fmt, dpi=DPI, metadata=PNG_METADATA, pil_kwargs=PNG_OPTIONS)
+        else:
+            fig.savefig(buf, format=fmt, dpi=DPI, metadata=SVG_METADATA)
     data = buf.getvalue()
     if fmt == "svg":
         # The DOCTYPE names an external DTD (never needed to render): drop it, so the file

@@ -13,6 +13,7 @@ from elevib.reports.figure_style import (
     LIMIT,
     MODEL_COLORS,
     _figure,
+    _freeze_layout,
     _note,
     _styled,
     envelope,
@@ -203,4 +204,4 @@ def plot_fig10_instrument(data_dir: Path) -> Figure:
     bx.set_xlim(-0.2, d["duration_s"] / 2)
     bx.set_xlabel("time of the literal record's max (▲) and min (▼) [s] (centroid, from rest)")
     bx.set_title("(b) where the paper-literal max - min comes from", fontsize=9)
-    return fig
+    return _freeze_layout(fig)  # matplotlib's own style (not STYLE), the layout solved once

@@ -71,18 +71,18 @@ def test_frozen_figure_has_no_layout_engine():
     assert not np.allclose(pos, (0.125, 0.11, 0.775, 0.77))
 
 
-def test_layout_passes_two_only_with_secondary_axes(monkeypatch):
+def test_layout_passes_two_only_with_a_labelled_secondary_axis(monkeypatch):
     passes = []
-    for secondary in (False, True):
+    for secondary in (None, "", "f [Hz]"):
         fig = fs._figure()
         ax = fig.add_subplot()
-        if secondary:
-            ax.secondary_xaxis("top")
+        if secondary is not None:
+            ax.secondary_xaxis("top").set_xlabel(secondary)
         runs = []
         monkeypatch.setattr(fig.get_layout_engine(), "execute", lambda f, r=runs: r.append(f))
         fs._freeze_layout(fig)
         passes.append(len(runs))
-    assert passes == [1, 2]
+    assert passes == [1, 1, 2]
 
 
 @settings(max_examples=40, deadline=None)
