@@ -112,9 +112,8 @@ def _freeze_layout(fig: Figure, passes: int | None = None) -> Figure:
     label is placed from the parent's position before the pass, so the second pass moves Fig.
     11 by 7 px) and one otherwise (a second pass moves nothing by more than 0.06 px there, the
     FRF's unlabelled notch ticks included; a pass costs 25-150 ms).  Each pass runs the layout
-    engine alone
-    (what ``fig.draw_without_rendering()`` runs before drawing every artist with a null
-    renderer).  A figure without a layout engine has nothing to freeze.
+    engine alone (what ``fig.draw_without_rendering()`` runs before drawing every artist with
+    a null renderer).  A figure without a layout engine has nothing to freeze.
     """
     engine = fig.get_layout_engine()
     if engine is None:
