@@ -77,7 +77,7 @@ FIGURES: dict[str, Callable[[Path], Figure]] = {
 
 
 #: The figures that take longest to draw, handed out first when several processes draw.
-SLOW_FIRST = ("frf", "modes", "model_sketch", "fig9", "fig10_instrument", "fig10")
+SLOW_FIRST = ("frf", "fig9", "modes", "fig11", "fig13", "fig10_instrument", "fig10")
 
 
 class MissingDataError(Exception):
