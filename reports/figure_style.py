@@ -17,10 +17,12 @@ from typing import Any
 
 import matplotlib
 import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from elevib.reports.io import write_bytes
-from elevib.sim.run import EXCITATIONS, LIMIT
+from elevib.sim.excitation import DEFAULT_PERIODS
+from elevib.sim.metrics import GBT10058_LIMITS
 
 matplotlib.use("Agg")
 
@@ -63,6 +65,10 @@ DISTRIBUTION_COLORS: dict[str, str] = {
     "symmetrical": "#000000",
     "unilateral": "#56B4E9",
 }
+#: :data:`elevib.sim.run.EXCITATIONS` and :data:`~elevib.sim.run.LIMIT`, taken from where
+#: sim.run takes them: importing sim.run imports SciPy (~0.2 s of the figures process).
+EXCITATIONS: tuple[str, ...] = tuple(DEFAULT_PERIODS)
+LIMIT: float = GBT10058_LIMITS["horizontal"]["max"]
 LIMIT_LABEL = f"GB/T 10058 limit {LIMIT:.2f} m/s²"
 LIMIT_STYLE: dict[str, Any] = {"color": "0.15", "ls": (0, (6, 3)), "lw": 1.2, "zorder": 1.5}
 PP_LABEL = "max. peak-to-peak acceleration [m/s²]"
@@ -71,6 +77,12 @@ ENVELOPE_BINS = 1500
 _DOCTYPE = re.compile(rb"<!DOCTYPE[^>]*>\s*")
 SVG_METADATA = {"Date": None, "Creator": None, "Format": None, "Type": None}
 PNG_METADATA = {"Software": None}
+#: zlib level 3, not Pillow's 6: the report's PNGs take 30 % less time to encode (0.29 s
+#: instead of 0.42 s for all of them) and 3.7 % more space (1.78 MB instead of 1.72 MB).
+PNG_OPTIONS = {"compress_level": 3}
+
+#: rc under which ``set_layout_engine(None)`` means no engine at all (not the rc's default).
+_NO_LAYOUT = {"figure.autolayout": False, "figure.constrained_layout.use": False}
 
 #: Space above the largest value of a curve, as a fraction of it.
 HEADROOM = 1.08
@@ -88,7 +100,7 @@ def _styled(func: Callable[[Path], Figure]) -> Callable[[Path], Figure]:
     return wrapper
 
 
-def _freeze_layout(fig: Figure, passes: int = 2) -> Figure:
+def _freeze_layout(fig: Figure, passes: int | None = None) -> Figure:
     """Run the constrained layout a fixed number of times, then switch the layout engine off.
 
     Constrained layout starts from the current positions, so its result depends on how often
@@ -96,23 +108,38 @@ def _freeze_layout(fig: Figure, passes: int = 2) -> Figure:
     and the second draw).  Freezing it once, right after building, makes every later save
     (PNG or SVG, first or tenth) use the same positions: the bytes depend on the data only.
 
-    Each pass runs the layout engine alone (what ``fig.draw_without_rendering()`` runs before
-    drawing every artist with a null renderer): the positions, and so the saved bytes, are the
-    same, for ~15 % less CPU in the figures process.  A figure without a layout engine has
-    nothing to freeze.
+    ``passes`` defaults to two for a figure with a labelled secondary axis (Figs. 11-13: the
+    label is placed from the parent's position before the pass, so the second pass moves Fig.
+    11 by 7 px) and one otherwise (a second pass moves nothing by more than 0.06 px there, the
+    FRF's unlabelled notch ticks included; a pass costs 25-150 ms).  Each pass runs the layout
+    engine alone (what ``fig.draw_without_rendering()`` runs before drawing every artist with
+    a null renderer).  A figure without a layout engine has nothing to freeze.
     """
     engine = fig.get_layout_engine()
     if engine is None:
         return fig
+    if passes is None:
+        labelled = (c.get_xlabel() or c.get_ylabel() for ax in fig.axes for c in ax.child_axes)
+        passes = 2 if any(labelled) else 1
     for _ in range(passes):
         engine.execute(fig)
-    fig.set_layout_engine("none")
+    # None, not "none": "none" leaves a placeholder engine, and savefig draws the whole figure
+    # once more (all of it but the pixels) before every save whenever a figure has an engine.
+    with matplotlib.rc_context(_NO_LAYOUT):
+        fig.set_layout_engine(None)
     return fig
 
 
 def _figure(size: tuple[float, float] = SIZE) -> Figure:
-    """A new figure with constrained layout (not registered with pyplot)."""
-    return Figure(figsize=size, dpi=DPI, layout="constrained")
+    """A new figure with constrained layout (not registered with pyplot), on an Agg canvas.
+
+    With its own Agg canvas the figure keeps one renderer (a bare :class:`Figure` makes a new
+    one for every layout pass and every save), and with it matplotlib's cache of text extents:
+    the layout and the PNG measure each text once.
+    """
+    fig = Figure(figsize=size, dpi=DPI, layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig
 
 
 def _limit_line(ax) -> None:
@@ -206,9 +233,10 @@ def figure_bytes(fig: Figure, fmt: str) -> bytes:
         raise ValueError(f"format {fmt!r}: must be png or svg")
     buf = io.BytesIO()
     with matplotlib.rc_context(STYLE):
-        fig.savefig(
-            buf, format=fmt, dpi=DPI, metadata=PNG_METADATA if fmt == "png" else SVG_METADATA
-        )
+        if fmt == "png":
+            fig.savefig(buf, format=fmt, dpi=DPI, metadata=PNG_METADATA, pil_kwargs=PNG_OPTIONS)
+        else:
+            fig.savefig(buf, format=fmt, dpi=DPI, metadata=SVG_METADATA)
     data = buf.getvalue()
     if fmt == "svg":
         # The DOCTYPE names an external DTD (never needed to render): drop it, so the file
