@@ -212,7 +212,7 @@ $(OUT)/results.json: $(DATA) $(OUT)/data/derivation.json $(AUDIT) reports/result
 
 # All figures in one process (importing matplotlib costs more than drawing one figure); they
 # are redrawn together when any of their data files or the plotting code changes.
-$(FIGS) $(FIGS:.png=.svg) &: $(FIG_DATA) $(FIG_CODE) | $(STAMP)
+$(FIGS) $(FIGS:.png=.svg) &: $(FIG_DATA) $(OUT)/data/derivation.json $(FIG_CODE) | $(STAMP)
 	$(PY) -m elevib.reports.figures $(FIG_NAMES) --data $(OUT)/data --out $(OUT) > /dev/null
 
 # Jinja's compiled templates are kept in build/cache/jinja (keyed by each template's source
