@@ -163,7 +163,7 @@ $(EXPORT): $(DERIVATION) reports/export.py reports/export_text.py reports/cmd_ex
 	$(BIN)/elevib -q export --format all --out $(EXPORT_DIR) $(PARAMS_ARG)
 
 # ---- the report -------------------------------------------------------------------------------
-report: $(OUT)/report.html $(OUT)/report.md build/model.json ## Build the report -> build/report/
+report: $(OUT)/report.html $(OUT)/report.md $(FIGS) build/model.json ## Build the report -> build/report/
 	@echo "report: $(OUT)/report.html and $(OUT)/report.md"
 
 $(PARAMS_STAMP):
@@ -217,8 +217,9 @@ $(FIGS) $(FIGS:.png=.svg) &: $(FIG_DATA) $(OUT)/data/derivation.json $(FIG_CODE)
 
 # Jinja's compiled templates are kept in build/cache/jinja (keyed by each template's source
 # checksum and the environment's options: the text is the same with or without them).
-$(OUT)/report.md $(OUT)/report.html &: $(OUT)/results.json $(FIGS) $(TEMPLATES) \
-                                       reports/render.py | $(STAMP)
+# The text reads results.json only (the figures are files it names, not inputs it reads), so
+# under make -jN it is rendered while the figures are drawn; `report` asks for both.
+$(OUT)/report.md $(OUT)/report.html &: $(OUT)/results.json $(TEMPLATES) reports/render.py | $(STAMP)
 	$(PY) -m elevib.reports.render --results $(OUT)/results.json --out $(OUT) --cache build/cache/jinja
 
 # ---- design studies of the car: a page of its own next to the report -------------------------
@@ -246,7 +247,7 @@ report-dir: ## Print the folder `make report` builds into (with PARAMS=...: name
 readme-figure: build/report/figures/fig10.png ## Refresh the small figure the README shows
 	cp $< templates/readme-fig10.png
 
-check-html: $(OUT)/report.html ## Open the HTML report in headless Chromium, offline, and check it
+check-html: $(OUT)/report.html $(FIGS) ## Open the HTML report in headless Chromium, offline, and check it
 	$(PY) -m elevib.reports.check_html $(OUT)/report.html --screenshot build/report-screenshot.png
 
 # ---- the course ---------------------------------------------------------------------------------
