@@ -145,31 +145,25 @@ def plot_fig10_instrument(data_dir: Path) -> Figure:
     ax, bx = fig.subplots(2, 1, height_ratios=(2.2, 1))
     hmax = 3.5
     h = np.array([0.0, hmax])
+    same = {  # steady running repeats one peak-to-peak: the A95 is then the maximum
+        m: abs(d["per_mm"][m]["a95_pk_pk"] - d["per_mm"][m]["max_pk_pk"])
+        <= 1e-9 * abs(d["per_mm"][m]["max_pk_pk"])
+        for m in models
+    }
     for m in models:
-        c, r = MODEL_COLORS[m], d["per_mm"][m]
-        ax.plot(h, r["max_pk_pk"] * h, "-", color=c, label=f"{m}: max pk-pk")
-        ax.plot(h, r["a95_pk_pk"] * h, ls=(0, (1, 1.5)), color=c, lw=2.0)
+        c, r, lim_mm = MODEL_COLORS[m], d["per_mm"][m], d["limit_mm"][m]
+        if lim_mm["a95"] <= hmax or lim_mm["max"] <= hmax:
+            where = f"limits at {lim_mm['a95']:.2f} mm (A95), {lim_mm['max']:.2f} mm (max)"
+        else:
+            where = f"limit amplitude {lim_mm['governing']:.1f} mm, off scale"
+        reading = "max pk-pk = A95" if same[m] else "max pk-pk (solid), A95 (dotted)"
+        ax.plot(h, r["max_pk_pk"] * h, "-", color=c, label=f"{m}: {reading}; {where}")
+        if not same[m]:
+            ax.plot(h, r["a95_pk_pk"] * h, ls=(0, (1, 1.5)), color=c, lw=2.0)
         for key, lim, mk in (("max", d["limits"]["max"], "D"), ("a95", d["limits"]["a95"], "o")):
-            x = d["limit_mm"][m][key]
+            x = lim_mm[key]
             if x <= hmax:
                 ax.plot([x], [lim], mk, color=c, ms=6, mec="k", mew=0.6, zorder=5)
-                ax.annotate(
-                    f"{x:.2f}",
-                    (x, lim),
-                    xytext=(4, -11) if key == "max" else (-5, 4),
-                    textcoords="offset points",
-                    ha="left" if key == "max" else "right",
-                    color=c,
-                    fontsize=8,
-                    fontweight="bold",
-                )
-    off = [
-        f"{m} {d['limit_mm'][m]['governing']:.1f} mm"
-        for m in models
-        if d["limit_mm"][m]["governing"] > hmax
-    ]
-    if off:
-        _note(ax, "limit amplitude off scale: " + ", ".join(off), loc="lower right", fontsize=8)
     for key, ls in (("max", (0, (6, 3))), ("a95", (0, (2, 2)))):
         ax.axhline(
             d["limits"][key],
@@ -177,17 +171,17 @@ def plot_fig10_instrument(data_dir: Path) -> Figure:
             ls=ls,
             lw=1.1,
             label=f"GB/T 10058 {'max' if key == 'max' else 'A95'} limit "
-            f"{d['limits'][key]:.2f} m/s²",
+            f"{d['limits'][key]:.2f} m/s² ({'◆' if key == 'max' else '●'}: where it is reached)",
         )
     ax.set_xlim(0, hmax)
     ax.set_ylim(0, 0.45)
     ax.set_xlabel("excitation amplitude H [mm]")
     ax.set_ylabel("Wd-weighted peak-to-peak [m/s²]")
     ax.set_title(
-        f"(a) floor h = {d['height_m']:g} m, steady running, Wd; solid: max, dotted: A95",
+        f"(a) floor h = {d['height_m']:g} m, steady running, Wd-weighted (ISO 18738)",
         fontsize=9,
     )
-    ax.legend(loc="upper left", fontsize=8, ncol=2)
+    ax.legend(loc="upper left", fontsize=7.5)
     for i, m in enumerate(models):
         t = d["extreme_times_s"][m]
         bx.plot([t["max"]], [i], "^", color=MODEL_COLORS[m], ms=8, mec="k", mew=0.5)

@@ -205,20 +205,23 @@ def plot_frf(data_dir: Path) -> Figure:
         for ax in (ax_m, ax_p):
             ax.axvspan(fc, f[-1], color="0.92", zorder=0)
         ax_p.text(
-            np.sqrt(fc * f[-1]),
+            0.985,
             0.04,
-            f"f > {fc:.0f} Hz: notches closer than\n4 grid points (under-resolved)",
-            ha="center",
+            f"shaded, f > {fc:.0f} Hz: notches closer than\n4 grid points (under-resolved)",
+            ha="right",
             va="bottom",
-            fontsize=9,
-            transform=ax_p.get_xaxis_transform(),
+            fontsize=8,
+            transform=ax_p.transAxes,
             color="0.3",
+            bbox={"facecolor": "white", "edgecolor": "none", "alpha": 0.85, "pad": 1.5},
         )
     if "notch_predicted_hz" in d:
         notch = [x for x in d["notch_predicted_hz"] if x <= 10.0]
         sec = ax_m.secondary_xaxis("top")
         sec.set_xticks(notch, labels=[])
         sec.tick_params(direction="in", length=5, color=DISTRIBUTION_COLORS["unilateral"])
+        lo, hi = ax_m.get_ylim()
+        ax_m.set_ylim(lo, hi * 10.0)  # a decade of headroom: the note stays clear of the curves
         ax_m.text(
             0.02,
             0.97,
