@@ -315,7 +315,7 @@ def weighted_basis(study: Study) -> Basis:
     if s.weighting == "none":
         return basis
     w = {"wd": _weighting.WD}[s.weighting]  # the weightings sim.run.metric applies
-    return Basis(np.array([_weighting.apply(y, s.fs, w) for y in basis.y]))
+    return Basis(_weighting.apply(basis.y, s.fs, w))  # row by row, as each alone
 
 
 def _reducer(study: Study, weighted: bool = False):
