@@ -39,20 +39,27 @@ def _rail(joints, steps, kinks, end):
     return SampledProfile(np.array(pos + [end]), np.array(val + [above(end)]))
 
 
-@pytest.mark.parametrize("state", ["rest", "static"])
-def test_each_case_equals_its_rail_simulated_directly(state):
-    s = S.replace(initial_state=state)
-    study = Study(P.replace(v0=3.3), s, SPEC, cases=5, seed=7, batch=5)
-    got = run_batch(study, 0)
-    c = random_coefficients(study, 0).reshape(5, 2, -1, 2)
+def _direct(study: Study) -> np.ndarray:
+    """The metric of each case of batch 0, its rails written out and simulated one by one."""
+    s, n = study.settings, study.batch_size(0)
+    c = random_coefficients(study, 0).reshape(n, 2, -1, 2)
     joints = study.joints()
     end = study.params.v0 * s.duration + study.params.L + 1.0
-    for i in range(5):
+    out = []
+    for i in range(n):
         left = _rail(joints, c[i, 0, :, 0], c[i, 0, :, 1], end)
         right = _rail(joints, c[i, 1, :, 0], c[i, 1, :, 1], end)
         rails = Rails(left, right, "up", 0.0)
         y = response(study.params, settings=s, inputs=case_inputs(rails, study.params, s))["a_h"]
-        assert got[i] == pytest.approx(metric(y, s), rel=1e-9)
+        out.append(metric(y, s))
+    return np.array(out)
+
+
+@pytest.mark.parametrize("state", ["rest", "static"])
+def test_each_case_equals_its_rail_simulated_directly(state):
+    s = S.replace(initial_state=state)
+    study = Study(P.replace(v0=3.3), s, SPEC, cases=5, seed=7, batch=5)
+    np.testing.assert_allclose(run_batch(study, 0), _direct(study), rtol=1e-9)
 
 
 @pytest.mark.parametrize("reading", ["iso_max", "a95"])
@@ -61,16 +68,7 @@ def test_a_weighted_study_equals_each_case_weighted_and_read_directly(reading):
     weighted response: Wd is linear and time-invariant on the record."""
     s = S.replace(duration=6.0, metric=reading, weighting="wd")
     study = Study(P, s, SPEC, cases=6, seed=5, batch=6)
-    got = run_batch(study, 0)
-    c = random_coefficients(study, 0).reshape(6, 2, -1, 2)
-    joints = study.joints()
-    end = study.params.v0 * s.duration + study.params.L + 1.0
-    for i in range(6):
-        left = _rail(joints, c[i, 0, :, 0], c[i, 0, :, 1], end)
-        right = _rail(joints, c[i, 1, :, 0], c[i, 1, :, 1], end)
-        rails = Rails(left, right, "up", 0.0)
-        y = response(study.params, settings=s, inputs=case_inputs(rails, study.params, s))["a_h"]
-        assert got[i] == pytest.approx(metric(y, s), rel=1e-8)
+    np.testing.assert_allclose(run_batch(study, 0), _direct(study), rtol=1e-8)
 
 
 def test_seeds_batches_and_tolerances():
