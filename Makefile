@@ -7,6 +7,16 @@
 SHELL := /bin/bash
 .DELETE_ON_ERROR:
 
+# One thread of BLAS per process: the parallelism is make's -jN and the pipeline's forked
+# workers.  Threads on the model's 12 x 12 matrices and 20,000-sample records only add start-up
+# and waiting (a clean make report: 11.0 -> 8.5 s at -j2, 20.4 -> 16.8 s at -j1, measured), and
+# the last bits of a threaded product depend on the machine's core count, so the report's bytes
+# would too.  Exported to every recipe (report, studies, tests, bench): the same bytes whichever
+# target builds a file.
+export OPENBLAS_NUM_THREADS := 1
+export OMP_NUM_THREADS := 1
+export MKL_NUM_THREADS := 1
+
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
