@@ -21,8 +21,10 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from elevib.reports.io import write_bytes
-from elevib.sim.excitation import DEFAULT_PERIODS
-from elevib.sim.metrics import GBT10058_LIMITS
+
+# From the modules that define them, not sim.run (importing it imports SciPy, ~0.2 s).
+from elevib.sim.excitation import EXCITATIONS
+from elevib.sim.metrics import LIMIT
 
 matplotlib.use("Agg")
 
@@ -65,10 +67,6 @@ DISTRIBUTION_COLORS: dict[str, str] = {
     "symmetrical": "#000000",
     "unilateral": "#56B4E9",
 }
-#: :data:`elevib.sim.run.EXCITATIONS` and :data:`~elevib.sim.run.LIMIT`, taken from where
-#: sim.run takes them: importing sim.run imports SciPy (~0.2 s of the figures process).
-EXCITATIONS: tuple[str, ...] = tuple(DEFAULT_PERIODS)
-LIMIT: float = GBT10058_LIMITS["horizontal"]["max"]
 LIMIT_LABEL = f"GB/T 10058 limit {LIMIT:.2f} m/s²"
 LIMIT_STYLE: dict[str, Any] = {"color": "0.15", "ls": (0, (6, 3)), "lw": 1.2, "zorder": 1.5}
 PP_LABEL = "max. peak-to-peak acceleration [m/s²]"

@@ -104,9 +104,11 @@ def plan(
 def _findings(kind: str, data: dict, v0: float) -> dict:
     """The few numbers the page's sentences state, read off one study's data."""
     if kind == "tolerance":
+        from elevib.reports.vocabulary import reading_label
+
         ((name, p),) = data["exceed_probability"].items()
         return {
-            "limit_name": name,
+            "reading": reading_label(data["metric"]["name"], data["metric"]["weighting"]),
             "exceed": p,
             "ci95": data["ci95"][name],
             "limit_m_s2": data["limits_m_s2"][name],
@@ -126,7 +128,6 @@ def _findings(kind: str, data: dict, v0: float) -> dict:
         "lowest": summary["minimum"]["best"],
         "car_m_s2": car["metric_m_s2"],
         "car_under": car["metric_m_s2"] <= summary["limit_m_s2"],
-        "car_inside_grid": car["inside_grid"],
     }
 
 

@@ -50,6 +50,7 @@ from elevib.sim.params import Parameters
 
 __all__ = [
     "DEFAULT_PERIODS",
+    "EXCITATIONS",
     "DISTRIBUTIONS",
     "LEADS",
     "MODELS",
@@ -76,6 +77,8 @@ DEFAULT_PERIODS: dict[str, float] = {
     "stepped": 4.0,  # T_c = 4 dl / v0
     "pulsed": 2.0,  # T_d = 2 dl / v0
 }
+#: The paper's four rail models, in its order (Eqs. 5-8).
+EXCITATIONS: tuple[str, ...] = tuple(DEFAULT_PERIODS)
 #: Built-in profile names, plus "user" for a sampled profile.
 MODELS: tuple[str, ...] = (*DEFAULT_PERIODS, "user")
 #: Signs of (u3, u4) relative to (u1, u2), Eqs. (17)-(19).

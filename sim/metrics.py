@@ -50,6 +50,7 @@ from elevib.sim.weighting import apply as weighting_apply
 
 __all__ = [
     "GBT10058_LIMITS",
+    "LIMIT",
     "ZERO_TOL",
     "Metrics",
     "MetricDefinition",
@@ -73,6 +74,8 @@ GBT10058_LIMITS = {
     "horizontal": {"max": 0.20, "a95": 0.15},
     "vertical": {"max": 0.30, "a95": 0.20},
 }
+#: The limit of GB/T 10058-2009 on the maximum peak-to-peak horizontal acceleration [m/s^2].
+LIMIT = GBT10058_LIMITS["horizontal"]["max"]
 
 
 def gbt10058_limit(metric: str, direction: str = "horizontal") -> float:

@@ -18,6 +18,7 @@ from elevib.sim import weighting as _weighting
 from elevib.sim.excitation import (
     DEFAULT_PERIODS,
     DISTRIBUTIONS,
+    EXCITATIONS,
     LEADS,
     PiecewiseLinear,
     channel_offsets,
@@ -37,12 +38,10 @@ from elevib.sim.solver import (
 )
 from elevib.sim.system import LinearSystem
 
-EXCITATIONS: tuple[str, ...] = tuple(DEFAULT_PERIODS)
 INITIAL_STATES = ("rest", "static", "periodic")
 METRICS = ("literal", "iso_max", "a95")
 WEIGHTINGS = ("none", "wd")
-#: The limit of GB/T 10058-2009 on the maximum peak-to-peak horizontal acceleration [m/s^2].
-LIMIT = _metrics.GBT10058_LIMITS["horizontal"]["max"]
+LIMIT = _metrics.LIMIT  # re-exported: the one definition is sim.metrics.LIMIT
 __all__ = [
     "LIMIT",
     "MAX_SAMPLES",

@@ -7,7 +7,6 @@ pairs as it goes, computed a chunk of points at a time by the batched engine
 
 from __future__ import annotations
 
-import sys
 import warnings
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
@@ -341,7 +340,9 @@ def _warn_resolution(systems: list, settings: Settings) -> None:
 
 def _resolve_engine(engine: str, n: int) -> str:
     if engine == "auto":
-        return "lfilter" if ("scipy.signal" in sys.modules or n >= LFILTER_POINTS) else "lapack"
+        # By the sweep alone (not by what the process happens to have imported): the same call
+        # gives the same bits in any process.
+        return "lfilter" if n >= LFILTER_POINTS else "lapack"
     if engine not in ENGINES:
         raise ValueError(f"engine must be 'auto' or one of {', '.join(ENGINES)}, got {engine!r}")
     return engine
@@ -394,8 +395,8 @@ def sweep(
         Called with the number of points done before each point is yielded.
     engine : {"auto", "lapack", "lfilter"}
         Recurrence engine of the solver.  ``"auto"`` takes ``"lfilter"`` (about 0.8 ms faster
-        a response) when ``scipy.signal`` is already imported or the sweep has at least
-        :data:`LFILTER_POINTS` points, which pay for its 0.6 s import; else ``"lapack"``.
+        a response) when the sweep has at least :data:`LFILTER_POINTS` points, which pay for
+        the 0.6 s import of ``scipy.signal``; else ``"lapack"``.
     chunk : int
         Points computed together by the batched engine (:mod:`sim.batch`) before they are
         yielded; memory stays at a few records whatever the number of points.

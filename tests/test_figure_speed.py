@@ -16,10 +16,12 @@ from elevib.reports.io import read_csv, write_csv
 
 
 def test_limit_and_models_are_those_of_sim_run():
+    """One definition each (sim.excitation, sim.metrics), which sim.run re-exports."""
     from elevib.sim import run
 
     assert fs.EXCITATIONS == run.EXCITATIONS
-    assert fs.LIMIT == run.LIMIT  # the same float object's value, copied: exact
+    assert fs.LIMIT == run.LIMIT  # the same object, imported: exact
+    assert fs.EXCITATIONS is run.EXCITATIONS and fs.LIMIT is run.LIMIT
 
 
 def test_sketch_elements_from_derivation_json_are_the_derived_ones():
