@@ -93,10 +93,41 @@ def energies(model: Model | None = None) -> Energies:
     return Energies(sp.expand(T), V, D)
 
 
+def time_derivative(expr: sp.Expr, model: Model | None = None) -> sp.Expr:
+    """``d/dt`` of a plain-symbol expression ``f(P, P', u, t)`` by the chain rule.
+
+    ``df/dt = sum_j (df/dq_j q_j' + df/dq_j' q_j'') + sum_k df/du_k u_k' + df/dt``: exact, the
+    same expression as differentiating the time functions (:func:`sympy.diff` in ``t``) and
+    replacing them by plain symbols afterwards, at a fraction of the cost (no ``Derivative``
+    objects to create and match).  ``f`` must not contain the input rates ``u'`` (their rate,
+    ``u''``, has no symbol in the model): a ``ValueError`` says so.
+
+    Examples
+    --------
+    >>> from elevib.derivation.model import q, qd, qdd
+    >>> time_derivative(qd[0] ** 2 / 2)
+    x_ddot*x_dot
+    """
+    q_, qd_, qdd_, u_, ud_ = _plain_symbols_of(model)
+    if expr.free_symbols & set(ud_):
+        raise ValueError("time_derivative: the expression contains an input rate u' (no u'')")
+    pairs = [*zip(q_, qd_, strict=True), *zip(qd_, qdd_, strict=True), *zip(u_, ud_, strict=True)]
+    return sp.Add(*(expr.diff(s) * rate for s, rate in pairs), expr.diff(t))
+
+
+def _plain_symbols_of(model: Model | None = None) -> tuple[sp.Matrix, ...]:
+    """The plain symbols ``q, qd, qdd, u, ud`` of ``model`` (default: the 6-DOF model)."""
+    return (q, qd, qdd, u, ud) if model is None else model.symbols()
+
+
 @cached
 @on_disk
 def lagrange_equations(model: Model | None = None) -> tuple[sp.Expr, ...]:
     """Lagrange's equations with Rayleigh dissipation, one per coordinate, in plain symbols.
+
+    The energies are written in plain symbols first (:meth:`Model.to_symbols`); the partial
+    derivatives are then derivatives by symbols and ``d/dt`` is the chain rule
+    (:func:`time_derivative`), the same expressions as differentiating the time functions.
 
     Parameters
     ----------
@@ -110,12 +141,13 @@ def lagrange_equations(model: Model | None = None) -> tuple[sp.Expr, ...]:
     """
     model = model or build_model()
     en = energies(model)
-    L = en.T - en.V
+    to_symbols = model.to_symbols
+    L, D = to_symbols(en.T - en.V), to_symbols(en.D)
+    q_, qd_ = model.symbols()[:2]
     eqs = []
-    for qj in model.coordinates:
-        qjd = qj.diff(t)
-        eq = L.diff(qjd).diff(t) - L.diff(qj) + en.D.diff(qjd)
-        eqs.append(sp.expand(model.to_symbols(eq)))
+    for qj, qjd in zip(q_, qd_, strict=True):
+        eq = time_derivative(L.diff(qjd), model) - L.diff(qj) + D.diff(qjd)
+        eqs.append(sp.expand(eq))
     return tuple(eqs)
 
 
@@ -170,7 +202,9 @@ def linearize(eqs: tuple[sp.Expr, ...], model: Model | None = None) -> LinearMod
         at0, (q_, qd_, qdd_, u_, ud_) = model.equilibrium(), model.symbols()
 
     def jac(v: sp.Matrix) -> sp.Matrix:
-        return E.jacobian(v).subs(at0).applyfunc(sp.factor_terms)
+        # xreplace: every symbol of at0 is replaced by 0 and the entries re-evaluate (sin(0) = 0,
+        # cos(0) = 1), as subs would; structural, so several times faster.
+        return E.jacobian(v).xreplace(at0).applyfunc(sp.factor_terms)
 
     return LinearModel(M=jac(qdd_), R=jac(qd_), K=jac(q_), Ku=-jac(u_), Cu=-jac(ud_))
 
@@ -234,16 +268,20 @@ def lagrange_equals_dalembert() -> DerivationsAgreement:
     (True, 6, True)
     """
     nonlinear = tuple(
-        bool(sp.simplify(a - b) == 0)
-        for a, b in zip(lagrange_equations(), dalembert_equations(), strict=True)
+        _is_zero(a - b) for a, b in zip(lagrange_equations(), dalembert_equations(), strict=True)
     )
     lagrange = linear_matrices("lagrange").as_dict()
     dalembert = linear_matrices("dalembert").as_dict()
     matrices = {
-        name: bool(
-            a.shape == dalembert[name].shape
-            and sp.simplify(a - dalembert[name]) == sp.zeros(*a.shape)
-        )
+        name: bool(a.shape == dalembert[name].shape and all(map(_is_zero, a - dalembert[name])))
         for name, a in lagrange.items()
     }
     return DerivationsAgreement(nonlinear, matrices)
+
+
+def _is_zero(expr: sp.Expr) -> bool:
+    """Whether ``expr`` is identically zero: ``expand`` first (the two derivations give expanded
+    polynomials in the symbols and ``sin``/``cos`` of ``theta``, so equal ones cancel term by
+    term), ``simplify`` only for what ``expand`` leaves (trigonometric identities)."""
+    rest = sp.expand(expr)
+    return rest == 0 or sp.simplify(rest) == 0

@@ -152,21 +152,20 @@ def _equation_rows() -> tuple[list[dict], dict[str, str]]:
 
 def _lagrange_steps() -> list[dict]:
     """The pieces of Lagrange's equation with dissipation for each coordinate (exact)."""
-    from elevib.derivation.equations import energies, lagrange_equations
-    from elevib.derivation.model import COORDINATE_NAMES, COORDINATES, q, qd, t
+    from elevib.derivation.equations import energies, lagrange_equations, time_derivative
+    from elevib.derivation.model import COORDINATE_NAMES, q, qd, to_symbols
 
     en = energies()
+    # In plain symbols: derivatives by symbols, d/dt by the chain rule (the derivation's own way).
+    T, V, D = (to_symbols(e) for e in (en.T, en.V, en.D))
     steps = []
     ddt_t, ddt_m = r"\frac{d}{dt}", "<mfrac><mi>d</mi><mrow><mi>d</mi><mi>t</mi></mrow></mfrac>"
-    for i, (qj, name, derived) in enumerate(
-        zip(COORDINATES, COORDINATE_NAMES, lagrange_equations(), strict=True)
-    ):
-        qjd = qj.diff(t)
-        dT = en.T.diff(qjd)
-        ddt = dT.diff(t)
-        dTq = en.T.diff(qj)
-        dV = sp.Add(*[sp.factor_terms(a) for a in sp.Add.make_args(en.V.diff(qj))])
-        dD = sp.Add(*[sp.factor_terms(a) for a in sp.Add.make_args(en.D.diff(qjd))])
+    for i, (name, derived) in enumerate(zip(COORDINATE_NAMES, lagrange_equations(), strict=True)):
+        dT = T.diff(qd[i])
+        ddt = time_derivative(dT)
+        dTq = T.diff(q[i])
+        dV = sp.Add(*[sp.factor_terms(a) for a in sp.Add.make_args(V.diff(q[i]))])
+        dD = sp.Add(*[sp.factor_terms(a) for a in sp.Add.make_args(D.diff(qd[i]))])
         q_tex, q_mml, qd_mml = latex_of(q[i]), mathml_fragment(q[i]), mathml_fragment(qd[i])
         pT_rate = _partial("T", q_tex, qd_mml, rate=True)
         eq = ddt - dTq + dV + dD

@@ -65,7 +65,18 @@ _PRINTER_SORTED = _DotPrinter({})
 
 
 def mathml_fragment(expr: sp.Basic, keep_order: bool = False) -> str:
-    """Presentation MathML of a plain-symbol expression, without the ``<math>`` wrapper."""
+    """Presentation MathML of a plain-symbol expression, without the ``<math>`` wrapper.
+
+    Cached (an expression is its own key: SymPy compares structurally; a matrix is keyed by its
+    immutable copy): the document prints each of its ~200 distinct expressions three times on
+    average.
+    """
+    return _mathml(sp.sympify(expr), keep_order)
+
+
+@cache
+def _mathml(expr: sp.Basic, keep_order: bool) -> str:
+    """:func:`mathml_fragment` of a hashable expression."""
     return (_PRINTER if keep_order else _PRINTER_SORTED).doprint(expr)
 
 
@@ -117,7 +128,13 @@ def _z_names() -> dict:
 
 def latex_of(expr: sp.Basic) -> str:
     """Dot-notation LaTeX of an expression in plain symbols or in time functions."""
-    return vlatex(sp.sympify(expr).xreplace(_back_map()), symbol_names=_z_names())
+    return _latex(sp.sympify(expr))
+
+
+@cache
+def _latex(expr: sp.Basic) -> str:
+    """:func:`latex_of`, cached like :func:`mathml_fragment`."""
+    return vlatex(expr.xreplace(_back_map()), symbol_names=_z_names())
 
 
 def item(expr: sp.Basic, block: bool = True) -> dict[str, str]:
