@@ -109,14 +109,6 @@ def compute_contact(p: Parameters, s: Settings) -> dict:
     }
 
 
-def rail_deflections_at(p: Parameters, force: float) -> dict[str, float]:
-    """Eq. (15) at a given contact force [N] (used to redo the paper's own 500 N case)."""
-    return {
-        "wx_mm": float(ct.rail_deflection(force, p.delta_l, p.E2, p.Ix)) * 1e3,
-        "wy_mm": float(ct.rail_deflection(force, p.delta_l, p.E2, p.Iy)) * 1e3,
-    }
-
-
 def compute_fig8(p: Parameters, s: Settings, series: dict) -> dict:
     """Sinusoidal rail, H = [run] amplitude, the three distributions.
 
@@ -606,4 +598,4 @@ def main(argv: list[str] | None = None) -> int:
 if __name__ == "__main__":
     sys.exit(main())
 
-__all__ = ["TARGETS", "run_target", "rail_deflections_at"]
+__all__ = ["TARGETS", "run_target"]

@@ -104,9 +104,17 @@ def _fem(cl, v, r, params):
     ]
 
 
-def _deflections(cl, v, r, params):
-    from elevib.reports.compute import rail_deflections_at
+def rail_deflections_at(p, force: float) -> dict[str, float]:
+    """Eq. (15) at a given contact force [N] (to redo the paper's own 500 N case) [mm]."""
+    from elevib.sim.contact import rail_deflection
 
+    return {
+        "wx_mm": float(rail_deflection(force, p.delta_l, p.E2, p.Ix)) * 1e3,
+        "wy_mm": float(rail_deflection(force, p.delta_l, p.E2, p.Iy)) * 1e3,
+    }
+
+
+def _deflections(cl, v, r, params):
     c = r["contact"]
     w = rail_deflections_at(params, v["F_r"].si)
     rows = []

@@ -28,9 +28,11 @@ import numpy as np
 
 from elevib.sim import metrics as mt
 from elevib.sim import weighting as wt
+from elevib.sim.excitation import EXCITATIONS
+from elevib.sim.metrics import LIMIT
 from elevib.sim.params import Parameters
 from elevib.sim.ride import LIMITS, lowpass_10hz
-from elevib.sim.run import EXCITATIONS, LIMIT, Settings, response
+from elevib.sim.settings import Settings
 
 DISTRIBUTION = "unilateral"
 H_REF = 1e-3  # m
@@ -41,6 +43,8 @@ KICK_S = 0.5
 
 
 def _floor_reading(p: Parameters, s: Settings, ex: str) -> dict[str, float]:
+    from elevib.sim.run import response  # the solver (SciPy): the data step only, not results
+
     sh = s.replace(height=-p.l2, initial_state="periodic", duration=s.duration + WARMUP_S)
     a = response(p, ex, DISTRIBUTION, H_REF, sh, final_state=False)["a_h"]
     n0 = int(round(WARMUP_S * s.fs))
@@ -63,6 +67,8 @@ def compute_instrument(p: Parameters, s: Settings) -> dict:
     (horizontal GB/T 10058) and ``literal_limit``; ``height_m``, ``initial_state``,
     ``warmup_s``, ``duration_s``, ``fs``, ``weighting``, ``distribution``, ``v0``.
     """
+    from elevib.sim.run import response
+
     lim = LIMITS["horizontal"]
     per_mm, limit_mm, times = {}, {}, {}
     for ex in EXCITATIONS:

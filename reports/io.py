@@ -11,13 +11,15 @@ import json
 import math
 import os
 import stat
+import sys
 import tempfile
 import warnings
 from collections.abc import Iterable, Iterator
 from pathlib import Path
-from typing import Any, BinaryIO
+from typing import TYPE_CHECKING, Any, BinaryIO
 
-import numpy as np
+if TYPE_CHECKING:
+    import numpy as np
 
 SIGNIFICANT = 10
 _UMASK = os.umask(0)
@@ -25,18 +27,31 @@ os.umask(_UMASK)
 
 
 def clean(obj: Any) -> Any:
-    """Turn numpy scalars/arrays into plain Python, round floats, map NaN/inf to None."""
+    """Turn numpy scalars/arrays into plain Python, round floats, map NaN/inf to None.
+
+    numpy is not imported here (the render step writes text only): when no module has imported
+    it, no numpy object can exist, and plain Python types are all there is to convert.
+    """
+    return _clean(obj, sys.modules.get("numpy"))
+
+
+def _clean(obj: Any, np: Any) -> Any:
+    """:func:`clean` with ``np`` the numpy module, or None when numpy is not imported."""
     if isinstance(obj, dict):
-        return {str(k): clean(v) for k, v in obj.items()}
+        return {str(k): _clean(v, np) for k, v in obj.items()}
     if isinstance(obj, list | tuple):
-        return [clean(v) for v in obj]
-    if isinstance(obj, np.ndarray):
-        return [clean(v) for v in obj.tolist()]
-    if isinstance(obj, np.bool_ | bool):
+        return [_clean(v, np) for v in obj]
+    if np is None:
+        bool_, integer, floating = bool, int, float
+    else:
+        if isinstance(obj, np.ndarray):
+            return [_clean(v, np) for v in obj.tolist()]
+        bool_, integer, floating = np.bool_ | bool, np.integer | int, np.floating | float
+    if isinstance(obj, bool_):
         return bool(obj)
-    if isinstance(obj, np.integer | int):
+    if isinstance(obj, integer):
         return int(obj)
-    if isinstance(obj, np.floating | float):
+    if isinstance(obj, floating):
         x = float(obj)
         if not math.isfinite(x):
             return None
@@ -106,6 +121,8 @@ def read_json(path: str | Path) -> Any:
 
 def write_csv(path: str | Path, columns: dict[str, Iterable[float]]) -> Path:
     """Write equal-length numeric columns as CSV (header line, ``%.10g`` values) atomically."""
+    import numpy as np
+
     names = list(columns)
     cols = [
         np.asarray(
@@ -137,6 +154,8 @@ def read_csv(path: str | Path) -> dict[str, np.ndarray]:
     numpy's C parser reads the numbers (the same doubles as ``float()``, ~3x faster: a 20 s
     record at 1 kHz of 25 columns in ~35 ms).
     """
+    import numpy as np
+
     with open(path, encoding="utf-8") as fh:
         names = fh.readline().rstrip("\n").split(",")
         with warnings.catch_warnings():  # a header and no rows: "input contained no data"

@@ -283,7 +283,7 @@ def _audit_records(audit_dir: Path) -> dict:
 def build(out_dir: Path, params_file: str | None, audit_dir: Path) -> Path:
     """Assemble ``results.json`` in ``out_dir``."""
     from elevib.sim.params import load_parameters
-    from elevib.sim.run import Settings
+    from elevib.sim.settings import Settings
 
     params = load_parameters(params_file)
     r: dict = {k: read_json(out_dir / "data" / f"{k}.json") for k in DATA}

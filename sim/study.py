@@ -399,7 +399,7 @@ def allowable_step(
 
     With steps only (no kinks), a rail drawn with tolerance ``T`` is ``T / 1 mm`` times the same
     draw at 1 mm, and the model is linear, so each case's metric is ``T`` times its metric at
-    1 mm (the metrics of :data:`sim.run.METRICS` are positively homogeneous).  One run at 1 mm
+    1 mm (the metrics of :data:`sim.settings.METRICS` are positively homogeneous).  One run at 1 mm
     per speed therefore gives the whole curve ``P(exceed | T) = P(m_1mm > limit / T)`` and the
     allowable tolerance ``limit / q_(1-risk)(m_1mm)`` with the interval of that quantile
     (:func:`quantile_interval`).  ``limit`` defaults to the GB/T 10058 limit of the settings'

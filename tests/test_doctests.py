@@ -15,6 +15,7 @@ MODULES = (
     "elevib.sim.params",
     "elevib.sim.modal",
     "elevib.sim.run",
+    "elevib.sim.settings",
     "elevib.sim.curves",
     "elevib.sim.metrics",
     "elevib.sim.estimates",
