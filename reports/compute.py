@@ -146,6 +146,11 @@ def compute_fig8(p: Parameters, s: Settings, series: dict) -> dict:
 def compute_fig9(p: Parameters, s: Settings, series: dict) -> dict:
     """Each rail model at H = 1.0-3.5 mm (step 0.5).
 
+    The model is linear in ``H`` (the rails are ``H`` times a shape, the start state is linear
+    in the rails): one response per rail model at 1 mm, scaled by ``H / 1 mm`` (the same record
+    as a run at ``H`` to round-off, ~1e-16 relative; ``tests/test_report_data.py`` compares
+    with direct runs).
+
     Keys: ``amplitudes_mm``, ``pp`` {model: [metric per amplitude]}; series columns ``t`` and
     ``<model>_H<h>`` (e.g. ``stepped_H1.5``).
     """
@@ -153,8 +158,9 @@ def compute_fig9(p: Parameters, s: Settings, series: dict) -> dict:
     out = {}
     for ex in EXCITATIONS:
         out[ex] = []
+        per_mm = response(p, ex, DISTRIBUTION, 1e-3, s)["a_h"]
         for a in amps:
-            y = response(p, ex, DISTRIBUTION, a * 1e-3, s)["a_h"]
+            y = a * per_mm
             series[f"{ex}_H{a:g}"] = y
             out[ex].append(metric(y, s))
     series["t"] = np.arange(next(iter(series.values())).size) / s.fs

@@ -177,3 +177,19 @@ def test_an_unloading_at_round_off_level_is_none():
     assert first_loss(f * H_UNIT, t, 100.0).amplitude == float("inf")
     f[1, 2] = -3.0  # a real unloading
     assert first_loss(f * H_UNIT, t, 100.0).amplitude == pytest.approx(100.0 / 3.0, rel=1e-12)
+
+
+def test_fig9_records_are_direct_runs_at_each_amplitude():
+    """Fig. 9 scales one 1 mm response per rail model (the model is linear in H): the records
+    and metrics are those of a run at each H, to round-off."""
+    from elevib.reports.compute import DISTRIBUTION, compute_fig9
+
+    s = Settings(duration=2.0, metric="iso_max", weighting="wd")
+    series: dict = {}
+    got = compute_fig9(P, s, series)
+    for ex in ("stepped", "sinusoidal"):
+        for i, a in enumerate(got["amplitudes_mm"]):
+            y = response(P, ex, DISTRIBUTION, a * 1e-3, s)["a_h"]
+            scale = np.max(np.abs(y))
+            assert np.max(np.abs(series[f"{ex}_H{a:g}"] - y)) <= 1e-13 * scale
+            assert got["pp"][ex][i] == pytest.approx(metric(y, s), rel=1e-12)
