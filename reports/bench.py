@@ -302,31 +302,60 @@ def bench_cli() -> dict:
     return {"elevib_simulate_s": _wall(cmd, repeat=5)}
 
 
+#: What ``make report`` builds for the Table 1 car (``rm -rf build`` but for these only: the
+#: course, exports, studies and bench results elsewhere in build/ stay): the report folder and its
+#: stamps, the audit tables, the derived model and document, the caches (derivation, Jinja).
+REPORT_BUILDS = (
+    "build/report",
+    "build/report.params",
+    "build/report.rails",
+    "build/tables",
+    "build/cache",
+    "build/derivation.json",
+    "build/model.json",
+)
+
+
+def _clean_report_build() -> None:
+    for rel in REPORT_BUILDS:
+        path = ROOT / rel
+        if path.is_dir():
+            shutil.rmtree(path)
+        else:
+            path.unlink(missing_ok=True)
+
+
+def _make_report(jobs: int) -> tuple[float, float]:
+    """Wall and CPU time (user + system of every process make starts) of ``make -jN report``."""
+    import resource
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    subprocess.run(
+        ["make", "-s", f"-j{jobs}", "report"], cwd=ROOT, check=True, stdout=subprocess.DEVNULL
+    )
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu
+
+
 def bench_report() -> dict:
-    """A clean ``make report`` once the environment exists, then a rerun with nothing changed."""
-    shutil.rmtree(ROOT / "build" / "report", ignore_errors=True)
-    shutil.rmtree(ROOT / "build" / "tables", ignore_errors=True)
-    env = dict(os.environ)
-    t0 = time.perf_counter()
-    subprocess.run(
-        ["make", "-s", "report"], cwd=ROOT, check=True, stdout=subprocess.DEVNULL, env=env
-    )
-    clean = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    subprocess.run(
-        ["make", "-s", "-j2", "report"], cwd=ROOT, check=True, stdout=subprocess.DEVNULL, env=env
-    )
-    rerun = time.perf_counter() - t0
-    shutil.rmtree(ROOT / "build" / "report", ignore_errors=True)
-    t0 = time.perf_counter()
-    subprocess.run(
-        ["make", "-s", "-j2", "report"], cwd=ROOT, check=True, stdout=subprocess.DEVNULL, env=env
-    )
-    parallel = time.perf_counter() - t0
+    """A clean ``make report`` (everything it builds removed first, :data:`REPORT_BUILDS`; the
+    environment ``.venv`` present) at ``-j1`` and ``-j2``, and a rerun with nothing changed."""
+    _clean_report_build()
+    clean, clean_cpu = _make_report(1)
+    rerun, _ = _make_report(2)
+    _clean_report_build()
+    parallel, parallel_cpu = _make_report(2)
     return {
         "clean_make_report_s": clean,
+        "clean_make_report_cpu_s": clean_cpu,
         "rerun_nothing_changed_s": rerun,
         "clean_make_j2_report_s": parallel,
+        "clean_make_j2_report_cpu_s": parallel_cpu,
+        "target_j1_s": 15.0,
+        "target_j2_s": 10.0,
     }
 
 
@@ -499,8 +528,11 @@ def _print_table(r: dict) -> None:
         lines.append(f"| elevib simulate --json | {c:.2f} s | < 0.5 s |")
     if "report" in r:
         m = r["report"]
-        lines.append(f"| clean make report | {m['clean_make_report_s']:.1f} s | < 30 s |")
-        lines.append(f"| clean make -j2 report | {m['clean_make_j2_report_s']:.1f} s | |")
+        for key, flag in (("clean_make_report", "-j1"), ("clean_make_j2_report", "-j2")):
+            lines.append(
+                f"| clean make {flag} report (CPU {m[key + '_cpu_s']:.1f} s) | "
+                f"{m[key + '_s']:.1f} s | <= {m['target_' + flag[1:] + '_s']:g} s |"
+            )
         lines.append(f"| rerun, nothing changed | {m['rerun_nothing_changed_s']:.2f} s | < 2 s |")
     print("\n".join(lines))
 
