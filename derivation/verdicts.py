@@ -39,6 +39,10 @@ CLOSE = 0.15
 TREND_COVERAGE = 0.75
 #: Absolute tolerance of a quantity that must vanish (symmetry, superposition, linearity).
 STRUCTURAL = 1e-6
+#: A relative quantity that vanishes in exact arithmetic and is at most this in ours is
+#: floating-point round-off (double precision: ~1e-16 per operation; a 20,000-sample record of
+#: a 12-state recurrence accumulates at most a few thousand of them), not a digit to print.
+ROUNDOFF = 1e-12
 
 #: Every verdict, in the order the report counts them, with what it means.
 VERDICTS: dict[str, str] = {
@@ -105,6 +109,15 @@ def structural(value: float, tol: float = STRUCTURAL) -> Verdict:
     rule = f"|value| <= {tol:g}"
     ok = value is not None and math.isfinite(value) and abs(value) <= tol
     return Verdict("agrees" if ok else "differs", None, rule)
+
+
+def at_roundoff(value: float | None) -> bool:
+    """Whether a relative quantity that vanishes in exact arithmetic is round-off in ours.
+
+    >>> at_roundoff(2.018e-16), at_roundoff(0.0), at_roundoff(3e-9), at_roundoff(None)
+    (True, True, False, False)
+    """
+    return value is not None and math.isfinite(value) and abs(value) <= ROUNDOFF
 
 
 def same(paper: str, ours: str) -> Verdict:

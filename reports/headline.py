@@ -37,8 +37,12 @@ def _row(
     note="",
     part=None,
     instrument=None,
+    structural=False,
 ):
     """One row of the headline table; ``part`` tells apart the rows of one claim.
+
+    ``structural``: ``ours`` is a relative quantity that vanishes in exact arithmetic (a
+    symmetry, a superposition, a proportionality); the report shows it as round-off when it is.
 
     ``instrument`` is the same quantity as an instrument would read it (``results.instrument``:
     Wd-weighted, at the floor, in steady running, against both GB/T 10058 limits), where the
@@ -54,6 +58,7 @@ def _row(
         "quantity": quantity,
         "paper": paper,
         "ours": ours,
+        "structural": structural,
         "unit": unit,
         "ratio": ratio,
         # how far from the paper, as a factor >= 1 (null where not a number)
@@ -153,6 +158,7 @@ def _symmetric_zero(cl, v, r, params):
             ratio,
             "",
             verdicts.structural(ratio),
+            structural=True,
         )
     ]
 
@@ -182,6 +188,7 @@ def _superposition(cl, v, r, params):
             "",
             verdicts.structural(err),
             "exact for the cabin: left and right shoes share attachment points and stiffnesses",
+            structural=True,
         )
     ]
 
@@ -196,6 +203,7 @@ def _linear(cl, v, r, params):
             dev,
             "",
             verdicts.structural(dev),
+            structural=True,
         )
     ]
 

@@ -32,6 +32,10 @@ Filters (registered on both environments)
 ``slug``           the anchor GitHub-flavoured Markdown gives a heading.
 ``rich``           text with ``$...$`` math and ``*emphasis*`` (the paper's transcribed quotes) to
                    escaped HTML with inline MathML.
+``magnitude``      ``~10ⁿ``, the order of magnitude of a round-off value.
+
+Test: ``value is roundoff``, a relative quantity that vanishes in exact arithmetic and is
+nonzero round-off in ours (:func:`elevib.derivation.verdicts.at_roundoff`).
 """
 
 from __future__ import annotations
@@ -49,6 +53,7 @@ from typing import Any
 import jinja2
 from markupsafe import Markup, escape
 
+from elevib.derivation.verdicts import at_roundoff
 from elevib.reports.io import read_json, write_text
 from elevib.reports.mathml import MATHML_NS, TexError, tex_to_mathml
 
@@ -94,6 +99,15 @@ def num(value: Any, sig: int = 4) -> str:
     mantissa, exponent = f"{x:.{sig - 1}e}".split("e")
     mantissa = mantissa.rstrip("0").rstrip(".")
     return f"{mantissa} \u00d7 10{str(int(exponent)).translate(_SUPERSCRIPT)}"
+
+
+def magnitude(value: float) -> str:
+    """The order of magnitude of a nonzero number, ``~10ⁿ`` (``0`` for zero): how a round-off
+    value is shown (its digits mean nothing)."""
+    x = abs(float(value))
+    if x == 0:
+        return "0"
+    return "~10" + str(math.floor(math.log10(x))).translate(_SUPERSCRIPT)
 
 
 def example(rows: Iterable[dict], verdict: str) -> dict:
@@ -295,7 +309,11 @@ FILTERS = {
     "extract": extract,
     "at": at,
     "example": example,
+    "magnitude": magnitude,
 }
+#: Jinja tests: ``value is roundoff`` (a vanishing relative quantity at round-off level,
+#: :func:`elevib.derivation.verdicts.at_roundoff`).
+TESTS = {"roundoff": lambda value: bool(value) and at_roundoff(value)}
 
 
 def environment(
@@ -327,6 +345,7 @@ def environment(
         **options,
     )
     env.filters.update(FILTERS)
+    env.tests.update(TESTS)
     return env
 
 

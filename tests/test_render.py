@@ -388,3 +388,19 @@ def test_sentences_are_separated_by_a_space(md):
     prose = re.sub(r"`[^`]*`|\$[^$]*\$|\([^)]*\.(png|svg|html|md)\)", "", md)
     glued = re.findall(r"[a-z)][.;:][A-Z][a-z]+", prose)
     assert not glued, glued[:5]
+
+
+def test_roundoff_values_print_as_their_magnitude():
+    """A vanishing relative quantity at round-off level shows its order of magnitude, never
+    digits; above round-off (or exactly zero) it prints as any number."""
+    from elevib.reports.render import environment, magnitude
+
+    assert magnitude(2.018e-16) == "~10\u207b\u00b9\u2076"
+    assert magnitude(-3.7e-13) == "~10\u207b\u00b9\u00b3"
+    for autoescape in (False, True):
+        env = environment(autoescape)
+        fmt = '{% import "_md.j2" as f %}' if not autoescape else '{% import "_html.j2" as f %}'
+        z = env.from_string(fmt + "{{ f.z(x) }}")
+        assert z.render(x=2.018e-16) == "~10\u207b\u00b9\u2076 (round-off)"
+        assert z.render(x=0.0) == "0"
+        assert z.render(x=3.2e-9) == "3.2 \u00d7 10\u207b\u2079"
