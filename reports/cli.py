@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 from pathlib import Path
 
@@ -506,6 +507,11 @@ def main(argv: list[str] | None = None) -> int:
     if args.command is None:
         ap.print_help()
         return 2
+    if args.command == "report" and "numpy" not in sys.modules:
+        # The same bytes as `make report`, which runs every step with one BLAS thread.
+        from elevib.reports.parallel import ONE_BLAS_THREAD
+
+        os.environ.update(ONE_BLAS_THREAD)
     try:
         if args.verbose:
             print(f"elevib {args.command}: {vars(args)}", file=sys.stderr)

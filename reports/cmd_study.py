@@ -267,10 +267,10 @@ def _pending(study, out: Path, resume: bool) -> list[int]:
 
 def _single_threaded_env():
     """BLAS in worker processes runs one thread each (one process per core)."""
-    keys = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
-    saved = {k: os.environ.get(k) for k in keys}
-    for k in keys:
-        os.environ[k] = "1"
+    from elevib.reports.parallel import ONE_BLAS_THREAD
+
+    saved = {k: os.environ.get(k) for k in ONE_BLAS_THREAD}
+    os.environ.update(ONE_BLAS_THREAD)
     return saved
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import re
 import subprocess
 import sys
@@ -107,3 +108,19 @@ def test_help_shows_examples_and_version():
     for cmd in ("audit", "simulate", "modes", "sweep"):
         assert "examples:" in elevib(cmd, "--help").stdout
     assert re.match(r"elevib \d+\.\d+", elevib("--version").stdout)
+
+
+def test_elevib_report_runs_blas_single_threaded(tmp_path):
+    """`elevib report` sets one BLAS thread before numpy loads, as `make report` does (the same
+    bytes: the last bits of a threaded product depend on the core count)."""
+    code = (
+        "import os, sys; from elevib.reports import cli; "
+        "cli.COMMANDS['report'] = lambda a: print(os.environ.get('OPENBLAS_NUM_THREADS'), "
+        "'numpy' in sys.modules) or 0; "
+        f"sys.exit(cli.main(['report', '--out', {str(tmp_path / 'r')!r}]))"
+    )
+    env = {k: v for k, v in os.environ.items() if not k.endswith("_NUM_THREADS")}
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True
+    )
+    assert out.stdout.split() == ["1", "False"]
