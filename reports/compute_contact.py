@@ -10,6 +10,21 @@ Two targets of :mod:`reports.compute`:
     limit amplitudes, the small-amplitude check against the linear model with the tangent
     stiffness, the linear limit amplitudes for the three contact stiffnesses, and one stepped
     case past lift-off (series).
+
+The limit amplitudes
+--------------------
+The nonlinear limit amplitude of a rail model (the ``H`` where the metric reaches ``LIMIT``)
+comes from the curve's own records, with no simulation of its own where it can
+(:func:`_limits`): below lift-off the record ``a_h(t; H)`` is a smooth function of the amplitude
+(and exactly 0 at ``H = 0``), so the records of the :data:`STENCIL` amplitudes without lift-off
+nearest the bracket are interpolated in ``H`` sample by sample and the metric of the
+interpolated record is solved for ``LIMIT`` (Brent's method).  Only where the bracket's upper
+end lifts off (on Table 1: the sinusoid, bracket 1.0-1.5 mm) is one more case simulated, at the
+root extrapolated from the smooth records, and the root taken again with its record.  Error
+against roots of direct simulations (Brent's method, rtol 1e-9, one case at a time), measured
+on Table 1: at most 4e-6 relative over 20 s (pulsed 2.2e-6, stepped 3.9e-6, triangular 1.2e-7,
+sinusoidal 6e-8) and 3e-6 over 1 s (tests/test_contact_limits.py asks 1e-5); the one secant
+round used before this took as many simulations as rail models and was within 6e-5.
 """
 
 from __future__ import annotations
@@ -52,8 +67,8 @@ LIFTOFF_WINDOW_S = (-0.01, 0.06)
 LIFTOFF_FS = 10_000.0
 #: Amplitude of the small-amplitude check [mm].
 SMALL_MM = 0.01
-#: Secant refinements of a nonlinear limit amplitude.
-REFINE = 1
+#: Records of the curves that a limit amplitude is interpolated from (:func:`_limits`).
+STENCIL = 6
 
 
 def compute_validity(p: Parameters, s: Settings) -> dict:
@@ -119,9 +134,10 @@ def _summary(r: hz.HertzResponse, s: Settings, keep: bool) -> dict:
     return out
 
 
-def _simulate(p: Parameters, s: Settings, cases, keep=()) -> list[dict]:
+def _simulate(p: Parameters, s: Settings, cases, keep=(), records=None) -> list[dict]:
     """Nonlinear responses of ``cases`` [(rail model, H [mm])], all in one stacked integration
-    (:func:`sim.contact_stepper.simulate_many`); ``keep``: the cases whose series are returned."""
+    (:func:`sim.contact_stepper.simulate_many`); ``keep``: the cases whose series are returned;
+    ``records``: a dict that receives the cabin acceleration of every case, ``{case: a_h}``."""
     sysm = hz.HertzSystem.from_parameters(p, height=s.height)
     rails = [hz.Rail.build(p, ex, DISTRIBUTION, a * 1e-3, s.duration) for ex, a in cases]
     t = time_grid(s.duration, s.fs)
@@ -129,6 +145,8 @@ def _simulate(p: Parameters, s: Settings, cases, keep=()) -> list[dict]:
         rs = [hz.simulate(sysm, r, t, engine="lsoda") for r in rails]
     else:
         rs = simulate_many(sysm, rails, t)
+    if records is not None:
+        records.update((c, r.a_h) for c, r in zip(cases, rs, strict=True))
     return [_summary(r, s, c in keep) for c, r in zip(cases, rs, strict=True)]
 
 
@@ -147,17 +165,29 @@ def _stacks() -> list[tuple[str, ...]]:
     return stacks + [(ex,) for ex in EXCITATIONS if ex not in listed]
 
 
-def _rails_curves(args) -> dict:
+def _rails_curves(args, records=None) -> dict:
     """A task: the curves of some rail models, :data:`NL_AMPLITUDES_MM` and :data:`SMALL_MM` of
-    each, in one stacked integration: ``{model: {H_mm: summary}}``."""
+    each, in one stacked integration: ``{model: {H_mm: summary}}`` (``records``: see
+    :func:`_simulate`)."""
     p, s, models, keep = args
     amps = [*NL_AMPLITUDES_MM, SMALL_MM]
     cases = [(ex, a) for ex in models for a in amps]
-    res = _simulate(p, s, cases, keep=[(ex, a) for ex in models for a in keep.get(ex, ())])
+    keep = [(ex, a) for ex in models for a in keep.get(ex, ())]
+    res = _simulate(p, s, cases, keep=keep, records=records)
     n = len(amps)
     return {
         ex: dict(zip(amps, res[i * n : (i + 1) * n], strict=True)) for i, ex in enumerate(models)
     }
+
+
+def _stack_task(args) -> dict:
+    """A task: :func:`_rails_curves` of some rail models and their limit amplitudes
+    (:func:`_limits`, from the records of the same task): ``{model: {"by", "limit_mm"}}``."""
+    p, s, models, _ = args
+    records: dict = {}
+    by = _rails_curves(args, records)
+    lim = _limits(p, s, by, records)
+    return {ex: {"by": by[ex], "limit_mm": lim[ex]} for ex in models}
 
 
 def _window(t1: float | None, duration: float) -> list[float]:
@@ -204,53 +234,99 @@ def _map(tasks: list, jobs: int | None = None) -> list:
 
 
 def curves(p: Parameters, s: Settings, keep: dict | None = None, extra=()) -> dict[str, dict]:
-    """The nonlinear curves of all rail models (:func:`_rails_curves`, one task per stack of
-    :data:`NL_STACKS`, on make's ``-j`` processes) and their limit amplitudes (:func:`_limits`):
+    """The nonlinear curves of all rail models and their limit amplitudes (:func:`_stack_task`,
+    one task per stack of :data:`NL_STACKS`, on make's ``-j`` processes):
     {model: {"by": {H_mm: summary}, "limit_mm": float}}; ``keep`` {model: amplitudes whose
     series are kept}.
     ``extra``: more ``(func, args)`` tasks for the pool, run after the curves; their values are
     under the key ``"extra"``."""
     keep = keep or {}
     stacks = _stacks()
-    tasks = [(_rails_curves, ((p, s, st, keep),)) for st in stacks]
+    tasks = [(_stack_task, ((p, s, st, keep),)) for st in stacks]
     values = _map([*tasks, *extra])
-    res = {ex: by for v in values[: len(stacks)] for ex, by in v.items()}
-    models = [ex for st in stacks for ex in st]
-    pp = {ex: np.array([res[ex][a]["pp"] for a in NL_AMPLITUDES_MM]) for ex in models}
-    lim = _limits(p, s, np.asarray(NL_AMPLITUDES_MM), pp)
-    out: dict = {ex: {"by": res[ex], "limit_mm": lim[ex]} for ex in models}
+    out: dict = {ex: v for value in values[: len(stacks)] for ex, v in value.items()}
     out["extra"] = values[len(stacks) :]
     return out
 
 
-def _limits(p: Parameters, s: Settings, amps: np.ndarray, pp: dict) -> dict[str, float]:
-    """Nonlinear amplitudes at the limit {model: mm}: interpolated on each curve ``pp``, then
-    secant-refined (:data:`REFINE` rounds, the rail models of a round in one integration)."""
+def _lagrange(nodes: list[float], records: list[np.ndarray], h: float) -> np.ndarray:
+    """The record at amplitude ``h`` of the Lagrange polynomial through ``records`` at
+    ``nodes`` (sample by sample)."""
+    out = np.zeros_like(records[0])
+    for i, (hi, r) in enumerate(zip(nodes, records, strict=True)):
+        w = 1.0
+        for j, hj in enumerate(nodes):
+            if j != i:
+                w *= (h - hj) / (hi - hj)
+        out += w * r
+    return out
+
+
+def _interpolated_root(s: Settings, smooth: dict[float, np.ndarray], lo: float, hi: float):
+    """The amplitude in ``[lo, hi]`` where the metric of the interpolated record is LIMIT, or
+    None: the records ``smooth`` {H_mm: a_h} (no lift-off) nearest the bracket, :data:`STENCIL`
+    of them, interpolated in the amplitude sample by sample (:func:`_lagrange`)."""
+    from scipy.optimize import brentq
+
+    mid = 0.5 * (lo + hi)
+    nodes = sorted(sorted(smooth, key=lambda h: (abs(h - mid), h))[:STENCIL])
+    recs = [smooth[h] for h in nodes]
+
+    def g(h: float) -> float:
+        return metric(_lagrange(nodes, recs, h), s) - LIMIT
+
+    g_lo, g_hi = g(lo), g(hi)
+    if len(nodes) < 2 or not g_lo < 0.0 < g_hi:
+        return None
+    return float(brentq(g, lo, hi, xtol=1e-12, rtol=1e-12))
+
+
+def _limits(p: Parameters, s: Settings, by: dict, records: dict) -> dict[str, float]:
+    """Nonlinear amplitudes at the limit {model: mm} from the curves ``by`` {model: {H_mm:
+    summary}} and their ``records`` {(model, H_mm): a_h}.
+
+    Below lift-off the record ``a_h(t; H)`` is a smooth function of the amplitude (and exactly 0
+    at ``H = 0``, from rest), so the limit is the root of the metric of the record interpolated
+    in ``H`` (:func:`_interpolated_root`) through the :data:`STENCIL` records without lift-off
+    nearest the bracket (the two amplitudes whose metrics enclose LIMIT).  Where the bracket's
+    upper end lifts off, the root is extrapolated past the last smooth record; one more case is
+    then simulated there (the models of this call in one integration) and the root taken again
+    with its record, inside the narrower bracket.  Error: see the module doc."""
     out: dict[str, float] = {}
-    bracket = {}
-    for ex, y in pp.items():
-        above = np.flatnonzero(y >= LIMIT)
-        if above.size == 0 or above[0] == 0:
+    todo: dict[str, tuple] = {}
+    for ex, c in by.items():
+        amps = sorted(c)
+        pp = np.array([c[a]["pp"] for a in amps])
+        above = np.flatnonzero(pp >= LIMIT)
+        if above.size == 0:
             out[ex] = float("nan")
             continue
         k = int(above[0])
-        bracket[ex] = [amps[k - 1], amps[k], y[k - 1] - LIMIT, y[k] - LIMIT]
-    for _ in range(REFINE):
-        if not bracket:
-            break
-        am = {ex: a0 - f0 * (a1 - a0) / (f1 - f0) for ex, (a0, a1, f0, f1) in bracket.items()}
-        res = _simulate(p, s, [(ex, float(a)) for ex, a in am.items()])
-        for (ex, a), r in zip(am.items(), res, strict=True):
+        lo, hi = (0.0, amps[0]) if k == 0 else (amps[k - 1], amps[k])
+        smooth = {a: records[ex, a] for a in amps if not sum(c[a]["liftoffs"])}
+        smooth[0.0] = np.zeros_like(records[ex, amps[0]])  # exact: no rail, no motion
+        f_lo = pp[k - 1] - LIMIT if k else -LIMIT
+        secant = lo - f_lo * (hi - lo) / (pp[k] - LIMIT - f_lo)
+        root = _interpolated_root(s, smooth, lo, hi) if hi in smooth else None
+        if root is None:
+            est = _interpolated_root(s, smooth, lo, hi + (hi - lo))  # past the last record
+            est = secant if est is None or est > hi else est
+            todo[ex] = ([lo, hi, f_lo, pp[k] - LIMIT], smooth, est)
+        else:
+            out[ex] = root
+    if todo:
+        cases = [(ex, v[2]) for ex, v in todo.items()]
+        rec: dict = {}
+        res = _simulate(p, s, cases, records=rec)
+        for (ex, a), r in zip(cases, res, strict=True):
+            br, smooth, _ = todo[ex]
+            if not sum(r["liftoffs"]):
+                smooth[a] = rec[ex, a]
             fm = r["pp"] - LIMIT
-            if abs(fm) < 1e-9:
-                out[ex] = float(a)
-                del bracket[ex]
-            elif fm > 0:
-                bracket[ex][1], bracket[ex][3] = a, fm
-            else:
-                bracket[ex][0], bracket[ex][2] = a, fm
-    for ex, (a0, a1, f0, f1) in bracket.items():
-        out[ex] = float(a0 - f0 * (a1 - a0) / (f1 - f0))
+            br[:] = [a, br[1], fm, br[3]] if fm < 0 else [br[0], a, br[2], fm]
+            root = _interpolated_root(s, smooth, br[0], br[1])
+            lo, hi, f_lo, f_hi = br  # no root of the interpolant: the secant
+            out[ex] = lo - f_lo * (hi - lo) / (f_hi - f_lo) if root is None else root
     return out
 
 

@@ -127,7 +127,9 @@ class _Stack:
             e0, e1 = e0[0], e1[0]
             if smooth:
                 sa, w, ph = sa[0], w[0], ph[0]
-        ms = -s
+        # -s_i x_i of the compressions as a product (a strided slice costs more a call)
+        sel = np.zeros((m, 4))
+        sel[np.arange(2, 6), np.arange(4)] = -s
         Mv = sys.M[None, :]
         Avv = sys.As[6:, 6:]
 
@@ -135,7 +137,7 @@ class _Stack:
             Y = y if one else y.reshape(n_c, m)
             d = e1 * tt
             d += e0
-            d += ms * Y[..., 2:6]
+            d += Y @ sel
             if smooth:
                 d += sa * np.sin(w * tt + ph)
             return Y, d
