@@ -42,6 +42,8 @@ reference engine (``engine="lsoda"``) for it.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from elevib.sim import hertz as hz
@@ -133,14 +135,31 @@ class _Stack:
         Mv = sys.M[None, :]
         Avv = sys.As[6:, 6:]
 
-        def delta(tt, y):
-            Y = y if one else y.reshape(n_c, m)
-            d = e1 * tt
-            d += e0
-            d += Y @ sel
-            if smooth:
-                d += sa * np.sin(w * tt + ph)
-            return Y, d
+        ws = np.unique(w[np.any(sa != 0, axis=-1)]) if smooth else ()
+        if len(ws) == 1:
+            # One frequency: the rail part in one product, e0 + e1 t + sa sin(w t + ph) =
+            # [e0, e1, sa cos(ph), sa sin(ph)] . [1, t, sin(w t), cos(w t)]
+            wk = float(ws[0])
+            coef = np.stack((e0, e1, sa * np.cos(ph), sa * np.sin(ph)), axis=-1)
+            coef = coef.reshape(-1, 4)
+            shape = e0.shape
+            sin, cos = math.sin, math.cos
+
+            def delta(tt, y):
+                Y = y if one else y.reshape(n_c, m)
+                d = coef.dot(np.array((1.0, tt, sin(wk * tt), cos(wk * tt)))).reshape(shape)
+                d += Y.dot(sel)
+                return Y, d
+        else:
+
+            def delta(tt, y):
+                Y = y if one else y.reshape(n_c, m)
+                d = e1 * tt
+                d += e0
+                d += Y.dot(sel)  # ndarray.dot: less overhead a call than @ on small arrays
+                if smooth:
+                    d += sa * np.sin(w * tt + ph)
+                return Y, d
 
         def f(tt, y):
             Y, d = delta(tt, y)
@@ -153,7 +172,7 @@ class _Stack:
                 diss = -np.sum(v * Mv * (v @ Avv.T), axis=1)
             d *= cs_m
             d += pre_r
-            out = Y[..., :12] @ AsT
+            out = (Y[:, :12] if energy else Y).dot(AsT)
             out[..., 8:12] += d
             if not energy:
                 return out.ravel()
