@@ -384,14 +384,21 @@ def _locate(st, piece, c, i, t0, t1, x0, kind, ends):
             x = min(max(x - p / dp, 0.0), 1.0) if dp else x
         return t0 + x * h
 
-    def phi(tau: float) -> tuple[float, float]:
+    def phi(tau: float) -> tuple[float, float, np.ndarray]:
         x = x0 if tau <= t0 else _odeint(f, x0, np.array([t0, tau]), RTOL_LOCATE, ATOL)[-1]
         u, ud = st.rail(tau, a, b, ta, cases=slice(c, c + 1))
-        return d0 + s * (u[0, i] - x[2 + i]), s * (ud[0, i] - x[8 + i])
+        return d0 + s * (u[0, i] - x[2 + i]), s * (ud[0, i] - x[8 + i]), x
+
+    amp, w, ph = float(st.amp[c, i]), float(st.w[c, 0]), float(st.phase[c, i])
+
+    def curvature(tau: float, x: np.ndarray) -> float:
+        """``delta_i''`` at ``(tau, x)``, exact: ``s_i (u_i'' - x_i'')`` (continuous, the
+        force being C1)."""
+        return s * (-amp * w * w * math.sin(w * tau + ph) - f(tau, x)[8 + i])
 
     def root(lo: float, hi: float, f_lo: float, tau: float) -> float:
         for _ in range(60):
-            g, dg = phi(tau)
+            g, dg, x = phi(tau)
             if abs(g) < ROOT_TOL or hi - lo < 1e-15:
                 break
             if (g > 0) == (f_lo > 0):
@@ -399,7 +406,14 @@ def _locate(st, piece, c, i, t0, t1, x0, kind, ends):
             else:
                 hi = tau
             nxt = tau - g / dg if dg else 0.5 * (lo + hi)
-            tau = nxt if lo < nxt < hi else 0.5 * (lo + hi)
+            if not lo < nxt < hi:
+                tau = 0.5 * (lo + hi)
+                continue
+            # Taylor: delta(nxt) = delta''/2 (g/dg)^2 + O((g/dg)^3): a Newton step that lands
+            # well inside ROOT_TOL is taken without re-integrating to check it.
+            if 0.5 * abs(curvature(tau, x)) * (g / dg) ** 2 < 0.1 * ROOT_TOL:
+                return nxt
+            tau = nxt
         return tau
 
     if kind == "cross":
@@ -410,7 +424,7 @@ def _locate(st, piece, c, i, t0, t1, x0, kind, ends):
     lo, hi, tm = t0, t1, 0.5 * (t0 + t1)
     sg = 1.0 if g0 > 0 else -1.0
     for _ in range(40):
-        g, dg = phi(tm)
+        g, dg, _ = phi(tm)
         if sg * g < 0 or hi - lo < 1e-12:
             break
         if sg * dg < 0:
