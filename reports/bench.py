@@ -349,7 +349,7 @@ def bench_hertz() -> dict:
     of all the (rail, amplitude) cases of Fig. 10; the reference engine (``"lsoda"``) and a
     ``solve_ivp`` DOP853 baseline with event location at every step (the same equations,
     rtol 1e-8) on the stepped case.  Then the nonlinear curves of Fig. 10 (4 rails x the
-    amplitudes drawn, plus the small-amplitude check and the limit refinements) as the
+    amplitudes drawn, plus the small-amplitude check and the limit amplitudes) as the
     ``nonlinear`` target runs them, on make's ``-j`` processes: wall and CPU time (children
     included)."""
     from elevib.reports.compute_contact import NL_AMPLITUDES_MM, curves

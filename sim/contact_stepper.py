@@ -23,8 +23,9 @@ So :func:`simulate_many`
    samples (or a dip through zero that the cubic Hermite interpolant with the exact end rates
    shows between them) is refined by Newton's method on a re-integration of that one case from
    the sample before (the rate ``delta_i' = s_i (u_i' - x_i')`` is exact from the state), to
-   ``|delta_i| < 1e-13 m``; a sign change at a rail knot (a jump of the rail) is a switch at the
-   knot.
+   ``|delta_i| < 1e-13 m`` (the last Newton step is not re-integrated when Taylor's formula with
+   the exact ``delta_i''`` puts it within a tenth of that); a sign change at a rail knot (a jump
+   of the rail) is a switch at the knot.
 
 What is exact and what the error is
 -----------------------------------
@@ -54,6 +55,9 @@ RTOL = 1e-7
 ATOL = 1e-12
 #: Newton tolerance of a located switch [m of tyre compression].
 ROOT_TOL = 1e-13
+#: A Newton step whose Taylor estimate of ``|delta_i|`` is below this fraction of ROOT_TOL ends the
+#: search without a re-integration to check it (0: every step is checked).
+NEWTON_TRUST = 0.1
 #: Relative tolerance of the short re-integrations that locate a switch.
 RTOL_LOCATE = 1e-10
 #: Knots of different rails closer than this are one knot [s].
@@ -411,7 +415,7 @@ def _locate(st, piece, c, i, t0, t1, x0, kind, ends):
                 continue
             # Taylor: delta(nxt) = delta''/2 (g/dg)^2 + O((g/dg)^3): a Newton step that lands
             # well inside ROOT_TOL is taken without re-integrating to check it.
-            if 0.5 * abs(curvature(tau, x)) * (g / dg) ** 2 < 0.1 * ROOT_TOL:
+            if 0.5 * abs(curvature(tau, x)) * (g / dg) ** 2 < NEWTON_TRUST * ROOT_TOL:
                 return nxt
             tau = nxt
         return tau

@@ -163,3 +163,17 @@ def test_dop853_without_events_through_the_c1_kink():
     r = hz.simulate(SYS, rl, t)
     assert sum(r.liftoff_count()) > 0
     np.testing.assert_allclose(r.X, sol.y, atol=1e-6 * np.max(np.abs(sol.y)))
+
+
+def test_unchecked_last_newton_step_lands_where_a_checked_one_does(monkeypatch):
+    # The last Newton step of a switch is taken on Taylor's estimate (exact delta'' from the
+    # state) without re-integrating; checking every step must give the same instants.
+    T = 0.8
+    t = time_grid(T, 1000.0)
+    rails = [rail("pulsed", 3e-3, T), rail("sinusoidal", 3e-3, T)]
+    trusted = cs.simulate_many(SYS, rails, t)
+    monkeypatch.setattr(cs, "NEWTON_TRUST", 0.0)
+    checked = cs.simulate_many(SYS, rails, t)
+    for a, b in zip(trusted, checked, strict=True):
+        assert sum(a.liftoff_count()) > 0
+        assert_same_switches(a, b, 1e-11)
