@@ -340,6 +340,51 @@ def _cpu_best(f, repeat: int = 3) -> float:
     return best
 
 
+def _target_cpu(name: str, repeat: int = 3) -> tuple[float, float]:
+    """``(CPU, wall)`` [s], best of ``repeat``, of ``run_target(name)`` (Table 1) in a process
+    forked from this one after the data step's imports, as ``make report`` runs it; CPU of that
+    process and the workers it forks (``getrusage``), one BLAS thread (the Makefile's)."""
+    import resource
+    import tempfile
+
+    from elevib.reports import compute
+    from elevib.sim.params import load_parameters
+    from elevib.sim.run import Settings
+
+    compute._preload(list(compute.TARGETS))  # what the data step imports before it forks
+    params = load_parameters(None)
+    best = (float("inf"), float("inf"))
+    for _ in range(repeat):
+        with tempfile.TemporaryDirectory() as out:
+            recv, send = os.pipe()
+            pid = os.fork()
+            if pid == 0:  # pragma: no cover - the child
+                code = 1
+                try:
+                    w0 = time.perf_counter()
+                    compute.run_target(name, params, Settings(), Path(out))
+                    wall = time.perf_counter() - w0
+                    cpu = sum(
+                        ru.ru_utime + ru.ru_stime
+                        for ru in map(
+                            resource.getrusage, (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)
+                        )
+                    )
+                    os.write(send, f"{cpu} {wall}".encode())
+                    code = 0
+                finally:
+                    os._exit(code)
+            os.close(send)
+            with os.fdopen(recv) as fh:
+                text = fh.read()
+            _, status = os.waitpid(pid, 0)
+            if status or not text:
+                raise RuntimeError(f"run_target({name!r}) failed in the forked process")
+            cpu, wall = map(float, text.split())
+            best = min(best, (cpu, wall))
+    return best
+
+
 def bench_hertz() -> dict:
     """The Hertz model with lift-off, 20 s at 1 kHz from rest, unilateral, Table 1.
 
@@ -351,7 +396,8 @@ def bench_hertz() -> dict:
     rtol 1e-8) on the stepped case.  Then the nonlinear curves of Fig. 10 (4 rails x the
     amplitudes drawn, plus the small-amplitude check and the limit amplitudes) as the
     ``nonlinear`` target runs them, on make's ``-j`` processes: wall and CPU time (children
-    included)."""
+    included); and the whole ``nonlinear`` target of the report's data step
+    (:func:`_target_cpu`)."""
     from elevib.reports.compute_contact import NL_AMPLITUDES_MM, curves
     from elevib.sim import hertz as hz
     from elevib.sim.params import load_parameters
@@ -393,6 +439,7 @@ def bench_hertz() -> dict:
         getattr(k1, f) - getattr(k0, f) for f in ("user", "system", "children_user")
     )
     out["fig10_responses"] = len(EXCITATIONS) * (len(NL_AMPLITUDES_MM) + 1)  # + SMALL_MM
+    out["nonlinear_target_cpu_s"], out["nonlinear_target_s"] = _target_cpu("nonlinear")
     return out
 
 
@@ -493,6 +540,11 @@ def _print_table(r: dict) -> None:
         lines.append(
             f"| Hertz, Fig. 10 curves ({h['fig10_responses']} responses + limits, make's -j, "
             f"CPU {h['fig10_curves_cpu_s']:.1f} s) | {h['fig10_curves_s']:.1f} s | <= 30 s |"
+        )
+        lines.append(
+            f"| report data target `nonlinear`, forked as make runs it (make's -j) | "
+            f"{h['nonlinear_target_cpu_s']:.2f} s CPU, {h['nonlinear_target_s']:.2f} s wall | "
+            "<= 2.0 s CPU at -j1 |"
         )
     if "cli" in r:
         c = r["cli"]["elevib_simulate_s"]
