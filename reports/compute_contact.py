@@ -119,7 +119,8 @@ def response(*args, **kw):
 
 
 def _summary(r: hz.HertzResponse, s: Settings, keep: bool) -> dict:
-    """Metric, contact summary and (``keep``) the series of one nonlinear response."""
+    """Metric, contact summary and (``keep``) the cabin acceleration of one nonlinear response
+    (the only series the target writes; a task sends what it keeps back through a pipe)."""
     out = {
         "pp": metric(r.a_h, s),
         "min_N": float(r.N.min()),
@@ -129,8 +130,6 @@ def _summary(r: hz.HertzResponse, s: Settings, keep: bool) -> dict:
     if keep:
         out["first_liftoff_s"] = next((e[0] for e in r.events if e[2] == "lift-off"), None)
         out["a_h"] = r.a_h
-        out["N"] = r.N
-        out["delta"] = r.delta
     return out
 
 
