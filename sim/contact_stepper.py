@@ -367,7 +367,8 @@ def _crossings(dd: np.ndarray, rate: np.ndarray, tt: np.ndarray):
 def _locate(st, piece, c, i, t0, t1, x0, kind, ends):
     """The switch(es) of roller ``i`` of case ``c`` in ``[t0, t1]``: ``[(time, roller, kind)]``.
 
-    ``phi(tau) = delta_i(tau)`` by re-integrating case ``c`` alone from ``(t0, x0)``; Newton's
+    ``phi(tau) = delta_i(tau)`` by re-integrating case ``c`` alone from ``(t0, x0)`` (or from the
+    state of an earlier ``phi`` nearer ``tau``); Newton's
     method on it (exact rate from the state), started at the root of the cubic Hermite
     interpolant of the samples (``ends``: ``delta`` and its rate at ``t0`` and ``t1``) and kept
     inside its bracket (bisection otherwise)."""
@@ -388,8 +389,14 @@ def _locate(st, piece, c, i, t0, t1, x0, kind, ends):
             x = min(max(x - p / dp, 0.0), 1.0) if dp else x
         return t0 + x * h
 
+    done = [(t0, x0)]  # the states re-integrated so far
+
     def phi(tau: float) -> tuple[float, float, np.ndarray]:
-        x = x0 if tau <= t0 else _odeint(f, x0, np.array([t0, tau]), RTOL_LOCATE, ATOL)[-1]
+        # from the re-integrated state nearest tau (either way: the iterates close in on the
+        # root, so the later integrations are short)
+        tp, xp = (t0, x0) if tau <= t0 else min(done, key=lambda q: abs(q[0] - tau))
+        x = xp if tau == tp else _odeint(f, xp, np.array([tp, tau]), RTOL_LOCATE, ATOL)[-1]
+        done.append((tau, x))
         u, ud = st.rail(tau, a, b, ta, cases=slice(c, c + 1))
         return d0 + s * (u[0, i] - x[2 + i]), s * (ud[0, i] - x[8 + i]), x
 
