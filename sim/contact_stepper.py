@@ -273,6 +273,7 @@ def simulate_many(
     m = 14 if energy else 12
     s, d0 = sys.signs, sys.delta0
     Xs = np.zeros((n, m, t.size))
+    Us = np.full((n, 4, t.size), np.nan)  # the rail inputs at the samples (right-continuous)
     y = np.zeros(n * m)
     rt = rtol / np.sqrt(n)
     events: list[list[tuple[float, int, str]]] = [[] for _ in range(n)]
@@ -304,6 +305,9 @@ def simulate_many(
             Xs[:, :, k0] = Yt[:, :, 0]
         Xs[:, :, inner] = Yt[:, :, at]
         u, ud = st.rail(tt, a, b, ta)  # (n, 4, N)
+        if k0 < t.size and abs(t[k0] - ta) <= 1e-12:
+            Us[:, :, k0] = u[:, :, 0]  # the value just after the knot
+        Us[:, :, inner] = u[:, :, at]
         dd = d0 + s[None, :, None] * (u - Yt[:, 2:6])
         rate = s[None, :, None] * (ud - Yt[:, 8:12])
         for c, i, k, kind in _crossings(dd, rate, tt):
@@ -320,9 +324,10 @@ def simulate_many(
     for c, r in enumerate(rails):
         ev = sorted(events[c])
         liftoff = _intervals(ev, float(t[-1]))
-        out.append(
-            hz.assemble(sys, r, t, Xs[c], ev, liftoff, K.size - 1, jumps[c] if energy else None)
-        )
+        rest = np.flatnonzero(np.isnan(Us[c, 0]))  # the end of the record
+        Us[c][:, rest] = r.value(t[rest])
+        jc = jumps[c] if energy else None
+        out.append(hz.assemble(sys, r, t, Xs[c], ev, liftoff, K.size - 1, jc, u=Us[c]))
     return out
 
 
