@@ -23,8 +23,9 @@ So :func:`simulate_many`
    samples (or a dip through zero that the cubic Hermite interpolant with the exact end rates
    shows between them) is refined by Newton's method on a re-integration of that one case from
    the sample before (the rate ``delta_i' = s_i (u_i' - x_i')`` is exact from the state), to
-   ``|delta_i| < 1e-13 m``; a sign change at a rail knot (a jump of the rail) is a switch at the
-   knot.
+   ``|delta_i| < 1e-13 m`` (the last Newton step is not re-integrated when Taylor's formula with
+   the exact ``delta_i''`` puts it within a tenth of that); a sign change at a rail knot (a jump
+   of the rail) is a switch at the knot.
 
 What is exact and what the error is
 -----------------------------------
@@ -42,6 +43,8 @@ reference engine (``engine="lsoda"``) for it.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from elevib.sim import hertz as hz
@@ -52,6 +55,9 @@ RTOL = 1e-7
 ATOL = 1e-12
 #: Newton tolerance of a located switch [m of tyre compression].
 ROOT_TOL = 1e-13
+#: A Newton step whose Taylor estimate of ``|delta_i|`` is below this fraction of ROOT_TOL ends the
+#: search without a re-integration to check it (0: every step is checked).
+NEWTON_TRUST = 0.1
 #: Relative tolerance of the short re-integrations that locate a switch.
 RTOL_LOCATE = 1e-10
 #: Knots of different rails closer than this are one knot [s].
@@ -127,18 +133,37 @@ class _Stack:
             e0, e1 = e0[0], e1[0]
             if smooth:
                 sa, w, ph = sa[0], w[0], ph[0]
-        ms = -s
+        # -s_i x_i of the compressions as a product (a strided slice costs more a call)
+        sel = np.zeros((m, 4))
+        sel[np.arange(2, 6), np.arange(4)] = -s
         Mv = sys.M[None, :]
         Avv = sys.As[6:, 6:]
 
-        def delta(tt, y):
-            Y = y if one else y.reshape(n_c, m)
-            d = e1 * tt
-            d += e0
-            d += ms * Y[..., 2:6]
-            if smooth:
-                d += sa * np.sin(w * tt + ph)
-            return Y, d
+        ws = np.unique(w[np.any(sa != 0, axis=-1)]) if smooth else ()
+        if len(ws) == 1:
+            # One frequency: the rail part in one product, e0 + e1 t + sa sin(w t + ph) =
+            # [e0, e1, sa cos(ph), sa sin(ph)] . [1, t, sin(w t), cos(w t)]
+            wk = float(ws[0])
+            coef = np.stack((e0, e1, sa * np.cos(ph), sa * np.sin(ph)), axis=-1)
+            coef = coef.reshape(-1, 4)
+            shape = e0.shape
+            sin, cos = math.sin, math.cos
+
+            def delta(tt, y):
+                Y = y if one else y.reshape(n_c, m)
+                d = coef.dot(np.array((1.0, tt, sin(wk * tt), cos(wk * tt)))).reshape(shape)
+                d += Y.dot(sel)
+                return Y, d
+        else:
+
+            def delta(tt, y):
+                Y = y if one else y.reshape(n_c, m)
+                d = e1 * tt
+                d += e0
+                d += Y.dot(sel)  # ndarray.dot: less overhead a call than @ on small arrays
+                if smooth:
+                    d += sa * np.sin(w * tt + ph)
+                return Y, d
 
         def f(tt, y):
             Y, d = delta(tt, y)
@@ -151,7 +176,7 @@ class _Stack:
                 diss = -np.sum(v * Mv * (v @ Avv.T), axis=1)
             d *= cs_m
             d += pre_r
-            out = Y[..., :12] @ AsT
+            out = (Y[:, :12] if energy else Y).dot(AsT)
             out[..., 8:12] += d
             if not energy:
                 return out.ravel()
@@ -248,6 +273,7 @@ def simulate_many(
     m = 14 if energy else 12
     s, d0 = sys.signs, sys.delta0
     Xs = np.zeros((n, m, t.size))
+    Us = np.full((n, 4, t.size), np.nan)  # the rail inputs at the samples (right-continuous)
     y = np.zeros(n * m)
     rt = rtol / np.sqrt(n)
     events: list[list[tuple[float, int, str]]] = [[] for _ in range(n)]
@@ -279,6 +305,9 @@ def simulate_many(
             Xs[:, :, k0] = Yt[:, :, 0]
         Xs[:, :, inner] = Yt[:, :, at]
         u, ud = st.rail(tt, a, b, ta)  # (n, 4, N)
+        if k0 < t.size and abs(t[k0] - ta) <= 1e-12:
+            Us[:, :, k0] = u[:, :, 0]  # the value just after the knot
+        Us[:, :, inner] = u[:, :, at]
         dd = d0 + s[None, :, None] * (u - Yt[:, 2:6])
         rate = s[None, :, None] * (ud - Yt[:, 8:12])
         for c, i, k, kind in _crossings(dd, rate, tt):
@@ -295,9 +324,10 @@ def simulate_many(
     for c, r in enumerate(rails):
         ev = sorted(events[c])
         liftoff = _intervals(ev, float(t[-1]))
-        out.append(
-            hz.assemble(sys, r, t, Xs[c], ev, liftoff, K.size - 1, jumps[c] if energy else None)
-        )
+        rest = np.flatnonzero(np.isnan(Us[c, 0]))  # the end of the record
+        Us[c][:, rest] = r.value(t[rest])
+        jc = jumps[c] if energy else None
+        out.append(hz.assemble(sys, r, t, Xs[c], ev, liftoff, K.size - 1, jc, u=Us[c]))
     return out
 
 
@@ -342,7 +372,8 @@ def _crossings(dd: np.ndarray, rate: np.ndarray, tt: np.ndarray):
 def _locate(st, piece, c, i, t0, t1, x0, kind, ends):
     """The switch(es) of roller ``i`` of case ``c`` in ``[t0, t1]``: ``[(time, roller, kind)]``.
 
-    ``phi(tau) = delta_i(tau)`` by re-integrating case ``c`` alone from ``(t0, x0)``; Newton's
+    ``phi(tau) = delta_i(tau)`` by re-integrating case ``c`` alone from ``(t0, x0)`` (or from the
+    state of an earlier ``phi`` nearer ``tau``); Newton's
     method on it (exact rate from the state), started at the root of the cubic Hermite
     interpolant of the samples (``ends``: ``delta`` and its rate at ``t0`` and ``t1``) and kept
     inside its bracket (bisection otherwise)."""
@@ -363,14 +394,27 @@ def _locate(st, piece, c, i, t0, t1, x0, kind, ends):
             x = min(max(x - p / dp, 0.0), 1.0) if dp else x
         return t0 + x * h
 
-    def phi(tau: float) -> tuple[float, float]:
-        x = x0 if tau <= t0 else _odeint(f, x0, np.array([t0, tau]), RTOL_LOCATE, ATOL)[-1]
+    done = [(t0, x0)]  # the states re-integrated so far
+
+    def phi(tau: float) -> tuple[float, float, np.ndarray]:
+        # from the re-integrated state nearest tau (either way: the iterates close in on the
+        # root, so the later integrations are short)
+        tp, xp = (t0, x0) if tau <= t0 else min(done, key=lambda q: abs(q[0] - tau))
+        x = xp if tau == tp else _odeint(f, xp, np.array([tp, tau]), RTOL_LOCATE, ATOL)[-1]
+        done.append((tau, x))
         u, ud = st.rail(tau, a, b, ta, cases=slice(c, c + 1))
-        return d0 + s * (u[0, i] - x[2 + i]), s * (ud[0, i] - x[8 + i])
+        return d0 + s * (u[0, i] - x[2 + i]), s * (ud[0, i] - x[8 + i]), x
+
+    amp, w, ph = float(st.amp[c, i]), float(st.w[c, 0]), float(st.phase[c, i])
+
+    def curvature(tau: float, x: np.ndarray) -> float:
+        """``delta_i''`` at ``(tau, x)``, exact: ``s_i (u_i'' - x_i'')`` (continuous, the
+        force being C1)."""
+        return s * (-amp * w * w * math.sin(w * tau + ph) - f(tau, x)[8 + i])
 
     def root(lo: float, hi: float, f_lo: float, tau: float) -> float:
         for _ in range(60):
-            g, dg = phi(tau)
+            g, dg, x = phi(tau)
             if abs(g) < ROOT_TOL or hi - lo < 1e-15:
                 break
             if (g > 0) == (f_lo > 0):
@@ -378,7 +422,14 @@ def _locate(st, piece, c, i, t0, t1, x0, kind, ends):
             else:
                 hi = tau
             nxt = tau - g / dg if dg else 0.5 * (lo + hi)
-            tau = nxt if lo < nxt < hi else 0.5 * (lo + hi)
+            if not lo < nxt < hi:
+                tau = 0.5 * (lo + hi)
+                continue
+            # Taylor: delta(nxt) = delta''/2 (g/dg)^2 + O((g/dg)^3): a Newton step that lands
+            # well inside ROOT_TOL is taken without re-integrating to check it.
+            if 0.5 * abs(curvature(tau, x)) * (g / dg) ** 2 < NEWTON_TRUST * ROOT_TOL:
+                return nxt
+            tau = nxt
         return tau
 
     if kind == "cross":
@@ -389,7 +440,7 @@ def _locate(st, piece, c, i, t0, t1, x0, kind, ends):
     lo, hi, tm = t0, t1, 0.5 * (t0 + t1)
     sg = 1.0 if g0 > 0 else -1.0
     for _ in range(40):
-        g, dg = phi(tm)
+        g, dg, _ = phi(tm)
         if sg * g < 0 or hi - lo < 1e-12:
             break
         if sg * dg < 0:
