@@ -546,7 +546,7 @@ LAZY_IMPORTS = {
     "printed": ("elevib.reports.printed_model",),
     "instrument": ("elevib.reports.instrument_results", "scipy.signal"),
     "validity": ("elevib.reports.compute_contact",),
-    "nonlinear": ("elevib.reports.compute_contact", "scipy.integrate"),
+    "nonlinear": ("elevib.reports.compute_contact", "scipy.integrate", "scipy.signal"),
     "rails": ("elevib.reports.compute_rails",),
 }
 
