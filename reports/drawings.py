@@ -131,8 +131,10 @@ def model_sketch(l1: float, l2: float, elements: tuple[Element, ...] | None = No
 
     ``elements``: the model's elements (:func:`derived_elements`); default: derived here.
     """
+    from elevib.reports.figure_style import keep_mathtext
+
     elements = _model_elements() if elements is None else elements
-    fig = _figure((6.5, 6.2))
+    fig = keep_mathtext(_figure((6.5, 6.2)))  # a drawing of symbols: mathtext reads best
     ax = fig.add_axes((0.02, 0.02, 0.96, 0.9))
     zmin, zmax = -l2 - 0.9, l1 + 0.9
     z_of = {1: l1, 2: -l2, 3: l1, 4: -l2}

@@ -90,7 +90,7 @@ def _draw_mode(ax, m: dict, l1: float, l2: float, amp: float | None = None) -> N
             notes.append(f"still point z = {node:.2f} m")
     fd, fn = m["f_damped"], m["f_natural"]
     if fd > 0 and abs(fd - fn) > 0.01 * fn:
-        notes.append(f"damped $f_d$ = {fd:.1f} Hz")
+        notes.append(f"damped frequency {fd:.1f} Hz")
     if notes:
         ax.text(
             0.5,
