@@ -580,19 +580,22 @@ def figure_bytes(fig: Figure, fmt: str) -> bytes:
     """
     if fmt not in ("png", "svg"):
         raise ValueError(f"format {fmt!r}: must be png or svg")
-    buf = io.BytesIO()
     with matplotlib.rc_context(STYLE), _ticks_once(), _layouts_once():
         if fmt == "png":
+            buf = io.BytesIO()
             fig.savefig(buf, format="raw", dpi=DPI)
             w, h = (int(v) for v in fig.get_size_inches() * DPI)  # as RendererAgg truncates
             raw = np.frombuffer(buf.getvalue(), np.uint8)
             if raw.size != w * h * 4:
                 raise RuntimeError(f"raw figure of {raw.size} bytes is not {w} x {h} RGBA")
             return png_bytes(raw.reshape(h, w, 4), DPI)
-        fig.savefig(buf, format=fmt, dpi=DPI, metadata=SVG_METADATA)
+        # Into a text buffer, encoded once: into a binary one, matplotlib wraps a codecs writer
+        # that encodes each of its ~4,000 writes per figure on its own.
+        text = io.StringIO()
+        fig.savefig(text, format=fmt, dpi=DPI, metadata=SVG_METADATA)
     # The DOCTYPE names an external DTD (never needed to render): drop it, so the file refers
     # to nothing outside itself but its XML namespaces.
-    return _DOCTYPE.sub(b"", buf.getvalue(), count=1)
+    return _DOCTYPE.sub(b"", text.getvalue().encode("utf-8"), count=1)
 
 
 def write_figure(fig: Figure, out_stem: Path) -> list[Path]:

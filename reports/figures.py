@@ -27,8 +27,10 @@ matplotlib.
 from __future__ import annotations
 
 import argparse
+import contextlib
+import gc
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 
 from matplotlib.figure import Figure
@@ -96,6 +98,27 @@ def _draw(job: tuple[str, Path, Path]) -> list[Path]:
     return write_figure(fig, out / name)
 
 
+@contextlib.contextmanager
+def _no_garbage_collection() -> Iterator[None]:
+    """No cyclic garbage collection while the figures are drawn (and in the workers forked
+    meanwhile); the objects that exist before (matplotlib's modules, ~1 M) are frozen out of it.
+
+    Drawing a figure makes and drops ~10^5 artists, transforms and paths: Python's collector
+    runs ~450 times over the 16 figures and takes 0.3-0.4 s of them (0.06-0.09 s of it in the
+    imports, before this), to free cycles that die with the process a few seconds later anyway;
+    the process's peak memory grows from ~120 MB to ~170 MB.  Everything is restored on leaving.
+    """
+    was_enabled = gc.isenabled()
+    gc.freeze()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
+        gc.unfreeze()
+
+
 def _data_folder(path: Path) -> Path:
     """``path``, or its ``data`` subfolder when ``path`` holds no JSON of its own (so both the
     output folder of :mod:`reports.compute` and its ``data`` folder are accepted)."""
@@ -139,7 +162,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     # Longest first when they are spread over several processes; printed in the order asked.
     order = sorted(names, key=lambda n: SLOW_FIRST.index(n) if n in SLOW_FIRST else len(SLOW_FIRST))
     try:
-        files = run_all(_draw, [(n, data, out) for n in order], jobs)
+        with _no_garbage_collection():
+            files = run_all(_draw, [(n, data, out) for n in order], jobs)
     except MissingDataError as exc:
         print(exc, file=sys.stderr)
         return 1
