@@ -107,6 +107,26 @@ def test_bytes_do_not_depend_on_draw_history(data_dir, name):
     assert first[0] == first[2]
 
 
+def test_only_the_sketch_and_l_need_the_mathtext_parser(data_dir, monkeypatch):
+    # Simple math is written in Unicode (figure_style.unicode_math); the model sketch keeps
+    # mathtext (a drawing of symbols) and so does the letter l (Fig. 13's L = l1 + l2).
+    import matplotlib.mathtext as mathtext
+
+    seen: list[str] = []
+    parse = mathtext.MathTextParser._parse_cached
+    monkeypatch.setattr(
+        mathtext.MathTextParser,
+        "_parse_cached",
+        lambda self, s, *a, **k: seen.append(s) or parse(self, s, *a, **k),
+    )
+    for name in ("fig6", "fig8", "fig11", "fig12", "fig14", "modes", "frf"):
+        fig = fg.FIGURES[name](data_dir)
+        fg.figure_bytes(fig, "png")
+        assert seen == [], name
+    fg.figure_bytes(fg.FIGURES["fig13"](data_dir), "png")
+    assert seen and all("l_" in s for s in seen)
+
+
 def test_png_has_no_software_stamp(built):
     raw = (built / "fig10.png").read_bytes()
     assert b"Software" not in raw and b"matplotlib" not in raw.lower()
