@@ -175,7 +175,13 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # A process that ends when the figures are written: no garbage collection at all, and what
+    # is left frozen out of the interpreter's last collection at exit (which would walk the
+    # ~10^6 objects the figures left behind, 0.15-0.2 s, to free memory the exit frees anyway).
+    gc.disable()
+    status = main()
+    gc.freeze()
+    sys.exit(status)
 
 __all__ = [
     "DISTRIBUTION_COLORS",

@@ -215,3 +215,19 @@ def test_two_processes_draw_the_same_bytes(built, data_dir, tmp_path):
         for ext in ("png", "svg"):
             drawn = (tmp_path / "figures" / f"{name}.{ext}").read_bytes()
             assert drawn == (built / f"{name}.{ext}").read_bytes(), f"{name}.{ext}"
+
+
+def test_the_command_draws_what_main_draws(built, data_dir, tmp_path):
+    # `python -m elevib.reports.figures` runs without garbage collection and exits with what
+    # is left frozen: the same files, the exit status passed on.
+    import subprocess
+    import sys
+
+    cmd = [sys.executable, "-m", "elevib.reports.figures", "fig14", "--out", str(tmp_path)]
+    done = subprocess.run([*cmd, "--data", str(data_dir)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    for ext in ("png", "svg"):
+        drawn = (tmp_path / "figures" / f"fig14.{ext}").read_bytes()
+        assert drawn == (built / f"fig14.{ext}").read_bytes(), ext
+    missing = subprocess.run([*cmd, "--data", str(tmp_path)], capture_output=True, text=True)
+    assert missing.returncode == 1 and "missing data file" in missing.stderr
