@@ -85,9 +85,9 @@ def _draw_mode(ax, m: dict, l1: float, l2: float, amp: float | None = None) -> N
     if node is not None and np.isfinite(node):
         if zmin <= node <= zmax:
             ax.plot([s * (x - node * th)], [node], "x", color="k", ms=7, mew=1.5, zorder=6)
-            notes.append(f"× still point z = {node:.2f} m")
+            notes.append(f"× still point z = {node:.2f} m".replace("-", "\u2212"))
         else:
-            notes.append(f"still point z = {node:.2f} m")
+            notes.append(f"still point z = {node:.2f} m".replace("-", "\u2212"))
     fd, fn = m["f_damped"], m["f_natural"]
     if fd > 0 and abs(fd - fn) > 0.01 * fn:
         notes.append(f"damped frequency {fd:.1f} Hz")

@@ -295,7 +295,7 @@ def plot_fig14(data_dir: Path) -> Figure:
     ax.set_xlabel("guide-shoe spring stiffness $k_2$ [N/mm]")
     ax.set_ylabel(PP_LABEL)
     where = f"{d['distribution']} rail, " if "distribution" in d else ""
-    _paper_note(ax, "increases with k2; the stepped rail fluctuates locally")
+    _paper_note(ax, "increases with $k_2$; the stepped rail fluctuates locally")
     ax.set_title(
         f"Fig. 14: effect of the guide-shoe spring ({where}H = {d['H_mm']:g} mm)", fontsize=10
     )
