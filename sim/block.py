@@ -327,11 +327,11 @@ def _blocks(x: np.ndarray, rows: np.ndarray, L: int, out: np.ndarray) -> None:
 
 
 def _impulses(
-    t, s: SampledInput, sp: dict, cases: slice, cols: np.ndarray
+    t, s: SampledInput, sp: dict, cases: slice | np.ndarray, cols: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Modal impulses of one input for the systems ``cases`` of ``sp``: sample indices (M,) and
-    ``delta`` (b, M, n) (see above; the initial state is added by the caller).  ``cols``: the
-    channels that are not zero (the others have no jumps)."""
+    """Modal impulses of one input for the systems ``cases`` of ``sp`` (a slice or indices):
+    sample indices (M,) and ``delta`` (b, M, n) (see above; the initial state is added by the
+    caller).  ``cols``: the channels that are not zero (the others have no jumps)."""
     lam, gm, al, be = (sp[k][cases] for k in ("lam", "Gm", "alpha", "beta"))
     qs = [np.zeros(1, np.int64)]
     ds = [-be[..., None] * (gm @ s.plus[:, :1])]  # (b, n, 1)
@@ -354,24 +354,52 @@ def _impulses(
     return np.concatenate(qs), np.concatenate(ds, axis=-1).transpose(0, 2, 1)
 
 
-def _add_rows(target: np.ndarray, rows: np.ndarray, values: np.ndarray) -> None:
-    """``target[rows] += values`` with repeated rows summed (sorted segment sums)."""
+def _impulse_terms(t, inputs, sp: dict, sys_of, inp_of, cols, x0, L: int):
+    """The modal impulses of the cases ``(sp[sys_of[c]], inputs[inp_of[c]])``: the initial
+    state (``x0``, one row a case, or None), the jumps on the grid and the cut intervals (see
+    above).  Returns, one row an impulse: its case and block, its contribution to the block's
+    samples (M, L) and to the carry at the block's end (M, n)."""
+    lam, cm, h = sp["lam"], sp["Cm"], float(sp["h"])
+    n = lam.shape[1]
+    qs, ds, cs = [], [], []
+    for k, s in enumerate(inputs):
+        mine = np.flatnonzero(inp_of == k)
+        q, delta = _impulses(t, s, sp, sys_of[mine], cols)  # delta: (cases, M, n)
+        qs.append(np.tile(q, mine.size))
+        ds.append(delta.reshape(-1, n))
+        cs.append(np.repeat(mine, q.size))
+    q, delta, cases = (np.concatenate(x) for x in (qs, ds, cs))
+    if x0 is not None:  # every case has one impulse at q = 0: the first of them, in case order
+        at0 = np.flatnonzero(q == 0)
+        first = at0[np.unique(cases[at0], return_index=True)[1]]
+        delta[first] += np.einsum("bmk,bk->bm", sp["W"][sys_of], x0)
+    j = sys_of[cases]
+    eps = cm[j] * delta
+    blk, ps = q // L, q % L
+    tab = np.zeros((lam.shape[0], n, 2 * L), complex)
+    tab[..., L:] = _powers(lam, h, np.arange(L))  # a^d at L + d, zero for d < 0
+    lagidx = L + np.arange(L)[None, :] - ps[:, None]  # (M, L)
+    seg = np.einsum("mn,mln->ml", eps, tab[j[:, None], :, lagidx]).real
+    return cases, blk, seg, eps * np.exp(lam[j] * (h * (L - ps))[:, None])
+
+
+def _summed_rows(rows: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct ``rows`` (sorted) and the sums of their ``values`` (sorted segment sums)."""
     order = np.argsort(rows, kind="stable")
     rows, values = rows[order], values[order]
     start = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
-    target[rows[start]] += np.add.reduceat(values, start, axis=0)
+    return rows[start], np.add.reduceat(values, start, axis=0)
 
 
-def _block_chunk(plans, inputs, t, x0, L: int, extremes: int | None = None) -> np.ndarray:
-    """Responses ``(B, N)`` of one chunk of cases by the block method; with ``extremes``, only
-    their max and min from that sample on, ``(B, 2)`` (see :func:`block_responses`)."""
-    B, N = len(plans), t.size
-    nb = -(-N // L)
-    sp = _stack_plans(plans)
-    n = sp["lam"].shape[1]
-    shared_u = len(inputs) == 1 and B > 1
-    shared_s = not shared_u and all(p is plans[0] for p in plans) and B > 1
-    # Channels that carry anything in some case (the others contribute exact zeros).
+def _add_rows(target: np.ndarray, rows: np.ndarray, values: np.ndarray) -> None:
+    """``target[rows] += values`` with repeated rows summed (sorted segment sums)."""
+    at, sums = _summed_rows(rows, values)
+    target[at] += sums
+
+
+def _live_channels(inputs: Sequence[SampledInput]) -> np.ndarray:
+    """The channels that carry anything in some input (the others contribute exact zeros);
+    channel 0 when none does."""
     live = np.zeros(inputs[0].plus.shape[0], bool)
     for s in inputs:
         if s.channels is not None:  # the builder's word: the other rows are zero
@@ -382,8 +410,19 @@ def _block_chunk(plans, inputs, t, x0, L: int, extremes: int | None = None) -> n
         if s.sub_k.size:
             live |= np.any(s.sub_start != 0, axis=1) | np.any(s.sub_end != 0, axis=1)
     cols = np.flatnonzero(live)
-    if cols.size == 0:
-        cols = np.zeros(1, np.int64)
+    return cols if cols.size else np.zeros(1, np.int64)
+
+
+def _block_chunk(plans, inputs, t, x0, L: int) -> np.ndarray:
+    """Responses ``(B, N)`` of one chunk of cases by the block method (for their extremes
+    alone, see :func:`_chunk_extremes`)."""
+    B, N = len(plans), t.size
+    nb = -(-N // L)
+    sp = _stack_plans(plans)
+    n = sp["lam"].shape[1]
+    shared_u = len(inputs) == 1 and B > 1
+    shared_s = not shared_u and all(p is plans[0] for p in plans) and B > 1
+    cols = _live_channels(inputs)
     one = {k: (v if k == "h" else v[:1]) for k, v in sp.items()}
     wt, out = _weights(one if shared_s else sp, cols, L)
     # The inputs' blocks (one row of C L samples a block), written once where the GEMM reads them.
@@ -400,49 +439,24 @@ def _block_chunk(plans, inputs, t, x0, L: int, extremes: int | None = None) -> n
         Y, g = _products(U.reshape(len(inputs), nb, C * L), wt, L, B, shared_u, shared_s)
     g = g.view(complex)  # (B, nb, n)
     # Modal impulses: the initial state, jumps on the grid, cut intervals.
-    lam, cm, h = sp["lam"], sp["Cm"], float(sp["h"])
-    qs, ds = [], []
-    for i, s in enumerate(inputs):
-        q, delta = _impulses(t, s, sp, slice(None) if shared_u else slice(i, i + 1), cols)
-        qs.append(q)
-        ds.append(delta)
-    if shared_u:
-        q = np.tile(qs[0], B)
-        delta = ds[0].reshape(-1, n)
-        cases = np.repeat(np.arange(B), qs[0].size)
-    else:
-        q = np.concatenate(qs)
-        delta = np.concatenate([d[0] for d in ds])
-        cases = np.repeat(np.arange(B), [x.size for x in qs])
-    if x0 is not None:
-        first = np.flatnonzero(q == 0)[np.unique(cases[q == 0], return_index=True)[1]]
-        delta[first] += np.einsum("bmk,bk->bm", sp["W"], x0)
-    eps = cm[cases] * delta
-    blk, ps = q // L, q % L
+    sys_of = np.arange(B)
+    inp_of = np.zeros(B, np.int64) if shared_u else sys_of
+    cases, blk, seg, inc = _impulse_terms(t, inputs, sp, sys_of, inp_of, cols, x0, L)
     rows = cases * nb + blk
-    tab = np.zeros((B, n, 2 * L), complex)
-    tab[..., L:] = _powers(lam, h, np.arange(L))  # a^d at L + d, zero for d < 0
-    lagidx = L + np.arange(L)[None, :] - ps[:, None]  # (M, L)
-    seg = np.einsum("mn,mln->ml", eps, tab[cases[:, None], :, lagidx]).real
     _add_rows(Y.reshape(B * nb, L), rows, seg)
-    _add_rows(g.reshape(B * nb, n), rows, eps * np.exp(lam[cases] * (h * (L - ps))[:, None]))
+    _add_rows(g.reshape(B * nb, n), rows, inc)
+    lam, h = sp["lam"], float(sp["h"])
     X = _scan(lam * (h * L), g)
     # y = Re(a^i X_b) + in-block part, added into Y (B, nb, L) case by case, in place by BLAS
     # (beta = 1, on the transposes: Y[i].T is Fortran-ordered); X.view(float): Re, Im side by
-    # side.  The extremes of a case are taken right after, while its samples are in cache.
+    # side.
     Xf = X.view(float)  # (B, nb, 2 n)
-    ext = None if extremes is None else np.empty((B, 2))
     pad = np.zeros(nb * L) if np.any(sp["e"]) else None  # the feedthrough of the slopes, E u'
     for i in range(B):
         _gemm_add(Y[i], Xf[i], out[0 if shared_s else i])
         if pad is not None:
             pad[:N] = sp["e"][i] @ inputs[0 if shared_u else i].slope
             Y[i] += pad.reshape(nb, L)
-        if ext is not None:
-            yi = Y[i].reshape(nb * L)[extremes:N]  # sample j of case i at j (Y is contiguous)
-            ext[i] = yi.max(), yi.min()
-    if ext is not None:
-        return ext
     return Y.reshape(B, nb * L)[:, :N]
 
 
@@ -533,6 +547,118 @@ def _scan(z: np.ndarray, g: np.ndarray) -> np.ndarray:
     return X
 
 
+def _chunk_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int) -> np.ndarray:
+    """Max and min ``(cases, 2)`` over samples ``start`` .. N - 1 of the responses of the cases
+    ``(plans[sys_of[c]], inputs[inp_of[c]])``: ``plans`` and ``inputs`` distinct, the cases of
+    an input contiguous (``inp_of`` non-decreasing).
+
+    The arithmetic of :func:`_block_chunk`, ordered for a reduction: the carry increments first,
+    block-major (``G[b, c]``: one GEMM an input against the weights of all its systems), then
+    the scan over block-major rows (each step's operands contiguous), then each case's samples
+    formed, by its products, impulses and carry, in one reused ``(nb, L)`` buffer (in cache)
+    and reduced to their max and min at once.  Weights are made once a system, blocks once an
+    input, whatever the number of cases pairing them.
+    """
+    Bs, Bc, N = len(plans), sys_of.size, t.size
+    nb = -(-N // L)
+    sp = _stack_plans(plans)
+    n = sp["lam"].shape[1]
+    cols = _live_channels(inputs)
+    C = cols.size
+    wt, out = _weights(sp, cols, L)  # (Bs, C L, L + 2 n), (Bs, 2 n, L)
+    wsum = wt.reshape(Bs, C, L, -1).sum(axis=2)  # a constant block's weights (_products_constant)
+    G = np.empty((nb, Bc, 2 * n))
+    forms = []  # per input: (A: block values or None, the non-constant blocks, their rows)
+    for k, s in enumerate(inputs):
+        mine = np.flatnonzero(inp_of == k)
+        js = sys_of[mine]
+        wg = wt[js, :, L:].transpose(1, 0, 2).reshape(C * L, -1)  # (C L, cases 2 n)
+        const = _constant_blocks(s.plus, cols, L, nb)
+        if np.mean(const) >= CONSTANT_SHARE:
+            nc = np.flatnonzero(~const)
+            A = np.ascontiguousarray(s.plus[cols, ::L].T)  # (nb, C): each block's first value
+            R = _block_rows(s.plus, cols, nc, L)
+            Gk = A @ wsum[js, :, L:].transpose(1, 0, 2).reshape(C, -1)
+            Gk[nc] = R @ wg
+        else:
+            nc, A = None, None
+            U = np.empty((nb, C, L))
+            _blocks(s.plus, cols, L, U)
+            R = U.reshape(nb, C * L)
+            Gk = R @ wg
+        G[:, mine[0] : mine[-1] + 1] = Gk.reshape(nb, mine.size, 2 * n)
+        forms.append((A, nc, R))
+    cases, blk, seg, inc = _impulse_terms(t, inputs, sp, sys_of, inp_of, cols, x0, L)
+    g = G.view(complex).reshape(nb, Bc * n)
+    _add_rows(g.reshape(nb * Bc, n), blk * Bc + cases, inc)
+    X = _scan_rows(np.exp(sp["lam"][sys_of] * (float(sp["h"]) * L)).reshape(-1), g)
+    Xf = X.view(float).reshape(nb, Bc, 2 * n)
+    at, seg = _summed_rows(cases * nb + blk, seg)  # each case's impulse rows, summed, in order
+    bounds = np.searchsorted(at // nb, np.arange(Bc + 1))
+    at %= nb
+    y = np.empty((nb, L))
+    flat = y.reshape(nb * L)[start:N]  # sample j at j
+    pad = np.zeros(nb * L) if np.any(sp["e"]) else None  # the feedthrough of the slopes, E u'
+    ext = np.empty((Bc, 2))
+    for c in range(Bc):
+        j, k = sys_of[c], inp_of[c]
+        A, nc, R = forms[k]
+        if A is None:
+            np.matmul(R, wt[j, :, :L], out=y)
+        else:
+            np.matmul(A, wsum[j, :, :L], out=y)
+            y[nc] = R @ wt[j, :, :L]
+        lo, hi = bounds[c], bounds[c + 1]
+        y[at[lo:hi]] += seg[lo:hi]
+        _gemm_add(y, np.ascontiguousarray(Xf[:, c]), out[j])
+        if pad is not None:
+            pad[:N] = sp["e"][j] @ inputs[k].slope
+            y += pad.reshape(nb, L)
+        ext[c] = flat.max(), flat.min()
+    return ext
+
+
+def _extremes(plans, inputs, sys_idx, inp_idx, groups, t, x0, L: int, start: int) -> np.ndarray:
+    """:func:`_chunk_extremes` of the cases ``(plans[sys_idx[c]], inputs[inp_idx[c]])``, a
+    group of case indices at a time (each group's cases sorted by input)."""
+    ext = np.empty((sys_idx.size, 2))
+    for idx in groups:
+        idx = idx[np.argsort(inp_idx[idx], kind="stable")]
+        ups, sys_of = np.unique(sys_idx[idx], return_inverse=True)
+        uis, inp_of = np.unique(inp_idx[idx], return_inverse=True)
+        ext[idx] = _chunk_extremes(
+            [plans[i] for i in ups],
+            [inputs[i] for i in uis],
+            sys_of,
+            inp_of,
+            t,
+            None if x0 is None else x0[idx],
+            L,
+            start,
+        )
+    return ext
+
+
+def _scan_rows(aL: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """The carries ``X`` (nb, m) of :func:`_scan` on block-major rows: ``X_0 = 0``,
+    ``X_b+1 = aL X_b + g_b`` (``aL``: (m,)); each step's operands are contiguous."""
+    X = np.empty(g.shape, complex)
+    X[0] = 0.0
+    mul, add = np.multiply, np.add
+    for b in range(1, g.shape[0]):
+        xb = X[b]
+        mul(X[b - 1], aL, out=xb)
+        add(xb, g[b - 1], out=xb)
+    return X
+
+
+def _distinct(objs: list) -> tuple[list, np.ndarray]:
+    """The distinct objects of ``objs`` (by identity, in order) and the index of each in them."""
+    first: dict[int, int] = {}
+    idx = np.array([first.setdefault(id(o), len(first)) for o in objs], dtype=np.int64)
+    return [objs[i] for i in np.unique(idx, return_index=True)[1]], idx
+
+
 def block_responses(
     systems: LinearSystem | ModalPlan | Sequence[LinearSystem | ModalPlan],
     inputs: SampledInput | Sequence[SampledInput],
@@ -543,6 +669,7 @@ def block_responses(
     block: int = BLOCK,
     chunk: int = BLOCK_CHUNK,
     extremes: int | None = None,
+    cross: bool = False,
 ) -> np.ndarray:
     """Exact responses of many cases (systems and/or inputs), the recurrences as GEMMs.
 
@@ -564,11 +691,16 @@ def block_responses(
     reduce : callable, optional
         Applied to each chunk of responses ``(b, N)``; the results are stacked.
     block, chunk : int
-        Samples per block and cases per chunk.
+        Samples per block and cases per chunk (with ``cross``: systems per chunk).
     extremes : int, optional
         Return only the max and min of each response over samples ``extremes .. N - 1``,
         ``(B, 2)``, taken block by block where the responses are formed (no ``(B, N)`` array
         is made; the numbers are those of the full responses).  Not with ``reduce``.
+    cross : bool
+        Every system with every input (sequences of each): ``B = len(inputs) * len(systems)``
+        cases, input-major (case ``k * len(systems) + j`` is system ``j`` with input ``k``;
+        ``x0`` in that order).  With ``extremes``, each system's weights and each input's
+        blocks are made once for all the cases that pair them.
 
     Returns
     -------
@@ -596,7 +728,11 @@ def block_responses(
     sys_list = [systems] if one_s else list(systems)
     u_list = [inputs] if one_u else list(inputs)
     B = max(len(sys_list), len(u_list))
-    if not one_s and not one_u and len(sys_list) != len(u_list):
+    if cross:
+        if one_s or one_u:
+            raise ValueError("cross: give a sequence of systems and a sequence of inputs")
+        B = len(sys_list) * len(u_list)
+    elif not one_s and not one_u and len(sys_list) != len(u_list):
         raise ValueError(f"{len(sys_list)} systems but {len(u_list)} inputs")
     if block < 2:
         raise ValueError(f"block = {block}: must be >= 2")
@@ -611,13 +747,18 @@ def block_responses(
             return np.stack((y[:, start:].max(axis=1), y[:, start:].min(axis=1)), axis=1)
 
     raw = [s for s in sys_list if isinstance(s, LinearSystem)]
+    bad = set()
     if raw:
         fill_modal_forms(raw)
         from elevib.sim.solver import MAX_MODAL_CONDITION
 
         bad = {id(s) for s in raw if not s.modal.condition <= MAX_MODAL_CONDITION}
-        if bad:
-            return _with_fallback(sys_list, u_list, B, bad, t, x0, output, reduce, block, chunk)
+    if cross and (extremes is None or bad):  # the pairs spelled out: the engine's other paths
+        n_s = len(sys_list)
+        sys_list, u_list = sys_list * len(u_list), [u for u in u_list for _ in range(n_s)]
+        raw, cross = [s for s in sys_list if isinstance(s, LinearSystem)], False
+    if bad:
+        return _with_fallback(sys_list, u_list, B, bad, t, x0, output, reduce, block, chunk)
     made = iter(modal_plans(raw, h, output)) if raw else iter(())
     plans = [s if isinstance(s, ModalPlan) else next(made) for s in sys_list]
     for p in plans:
@@ -632,15 +773,30 @@ def block_responses(
         x0 = np.asarray(x0, dtype=float)
         if x0.shape != (B, plans[0].W.shape[1]):
             raise ValueError(f"x0 must have shape ({B}, {plans[0].W.shape[1]}), got {x0.shape}")
+    if extremes is not None:
+        if B == 0:
+            return np.zeros((0, 2))
+        plans, p_idx = _distinct(plans)
+        u_list, u_idx = _distinct(u_list)
+        if cross:
+            n_s, n_u = p_idx.size, u_idx.size
+            sys_idx, inp_idx = np.tile(p_idx, n_u), np.repeat(u_idx, n_s)
+            groups = [
+                (np.arange(n_u)[:, None] * n_s + np.arange(i, min(i + chunk, n_s))).ravel()
+                for i in range(0, n_s, chunk)
+            ]
+        else:
+            sys_idx = np.zeros(B, np.int64) if one_s else p_idx
+            inp_idx = np.zeros(B, np.int64) if one_u else u_idx
+            groups = [np.arange(i, min(i + chunk, B)) for i in range(0, B, chunk)]
+        return _extremes(plans, u_list, sys_idx, inp_idx, groups, t, x0, block, start)
     out = []
     for i in range(0, B, chunk):
         j = min(i + chunk, B)
         ps = plans * (j - i) if one_s else plans[i:j]
         us = u_list if one_u else u_list[i:j]
-        y = _block_chunk(ps, us, t, None if x0 is None else x0[i:j], block, extremes)
-        out.append(y if reduce is None or extremes is not None else np.asarray(reduce(y)))
+        y = _block_chunk(ps, us, t, None if x0 is None else x0[i:j], block)
+        out.append(y if reduce is None else np.asarray(reduce(y)))
     if not out:
-        if extremes is not None:
-            return np.zeros((0, 2))
         return np.zeros((0, t.size)) if reduce is None else np.zeros(0)
     return np.concatenate(out, axis=0)
