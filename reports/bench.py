@@ -137,37 +137,37 @@ def _sweeps() -> dict:
     )
     from elevib.sim.params import load_parameters
     from elevib.sim.run import EXCITATIONS
-    from elevib.sim.sweep import sweep_array
+    from elevib.sim.sweep import sweep_array, sweep_arrays
 
     p = load_parameters()
-    jobs = [("amplitude", AMPLITUDES_MM, ex) for ex in EXCITATIONS]
+    # The calls of compute_fig10 .. compute_fig14: Fig. 14's four models in one sweep_arrays.
+    jobs = [("amplitude", AMPLITUDES_MM, [ex]) for ex in EXCITATIONS]
     jobs += [
-        ("velocity", VELOCITIES, "stepped"),
-        ("load", LOADS, "stepped"),
-        ("spacing", SPACINGS, "stepped"),
+        ("velocity", VELOCITIES, ["stepped"]),
+        ("load", LOADS, ["stepped"]),
+        ("spacing", SPACINGS, ["stepped"]),
+        ("k2", K2_VALUES, list(EXCITATIONS)),
     ]
-    jobs += [("k2", K2_VALUES, ex) for ex in EXCITATIONS]
-    n = sum(v.size for _, v, _ in jobs)
+    n = sum(v.size * len(exs) for _, v, exs in jobs)
     t0 = time.perf_counter()
-    import scipy.signal  # noqa: F401  (the lfilter engine of the amplitude sweeps' basis)
+    import scipy.signal  # noqa: F401  (the "lfilter" engine; the report's data process has it)
 
     t_import = time.perf_counter() - t0
-    sweep_array("k2", K2_VALUES[:3], params=p, engine="lfilter")  # warm-up of our own code
+    sweep_array("k2", K2_VALUES[:3], params=p)  # warm-up of our own code
 
     per: dict[str, float] = {}  # CPU time of each variable's sweeps (all rail models) in a run
 
     def run():
         per.clear()
-        for var, vals, ex in jobs:
+        for var, vals, exs in jobs:
             c0 = time.process_time()
-            sweep_array(
+            sweep_arrays(
                 var,
                 vals,
-                excitation=ex,
+                exs,
                 distribution=DISTRIBUTION,
                 amplitude=H_REF,
-                params=p,
-                engine="lfilter",
+                params=p,  # engine "auto", as the report's calls
             )
             per[var] = per.get(var, 0.0) + time.process_time() - c0
 

@@ -26,7 +26,7 @@ from elevib.sim.estimates import estimates
 from elevib.sim.excitation import DEFAULT_PERIODS
 from elevib.sim.params import SPECS, Parameters, load_parameters
 from elevib.sim.run import EXCITATIONS, LIMIT, Settings, metric, response
-from elevib.sim.sweep import sweep_array
+from elevib.sim.sweep import sweep_array, sweep_arrays
 
 #: The case of the paper's Secs. 3.2-3.5 (what Figs. 9-14 vary around).
 DISTRIBUTION = "unilateral"
@@ -323,16 +323,17 @@ def compute_fig14(p: Parameters, s: Settings) -> dict:
     Keys: ``k2_N_per_mm``, ``pp`` {model: [...]}, ``trend`` {model: ...}, ``extrema`` {model}.
     """
     pp, tr, ex_, curve = {}, {}, {}, {}
-    for ex in EXCITATIONS:
-        v = sweep_array(
-            "k2",
-            K2_VALUES,
-            excitation=ex,
-            distribution=DISTRIBUTION,
-            amplitude=p.amplitude,
-            params=p,
-            settings=s,
-        )
+    # Every model against the same cars in one call (systems, plans and weights made once).
+    rows = sweep_arrays(
+        "k2",
+        K2_VALUES,
+        EXCITATIONS,
+        distribution=DISTRIBUTION,
+        amplitude=p.amplitude,
+        params=p,
+        settings=s,
+    )
+    for ex, v in zip(EXCITATIONS, rows, strict=True):
         curve[ex] = describe_curve(K2_VALUES, v)
         pp[ex], tr[ex], ex_[ex] = v, curve[ex]["trend"], curve[ex]["extrema"]
     return {

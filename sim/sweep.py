@@ -8,7 +8,7 @@ pairs as it goes, computed a chunk of points at a time by the batched engine
 from __future__ import annotations
 
 import warnings
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -122,6 +122,42 @@ class SweepPoint:
 def _metrics(
     variable: str,
     values: list[float],
+    excitations: list[str],
+    distribution: str,
+    amplitude: float,
+    params: Parameters,
+    settings: Settings,
+    engine: str,
+) -> np.ndarray:
+    """The metric of every value for each rail model, ``(len(excitations), len(values))``.
+
+    A variable that changes the car only (k2, load) runs every model's rail against the same
+    systems in one call of the block engine (``cross``: the systems, their eigen plans and
+    weights made once, each model's rail one more input of the same products); the others run
+    model by model (:func:`_metrics_one`).
+    """
+    if variable in ("k2", "load"):
+        t = time_grid(settings.duration, settings.fs)
+        ps = _variants(params, variable, [v * VARIABLES[variable].scale for v in values])
+        systems = _sweep_systems(ps, settings)
+        sampled, x0 = [], []
+        for ex in excitations:  # one rail input for every point
+            u, s_ = case_inputs(params, ex, distribution, amplitude, settings)
+            sampled.append(s_)
+            x0 += [initial_state(sy, u, p, ex, settings) for p, sy in zip(ps, systems, strict=True)]
+        m = _block_metrics(systems, sampled, t, np.array(x0), settings, cross=True)
+        return m.reshape(len(excitations), len(values))
+    return np.stack(
+        [
+            _metrics_one(variable, values, ex, distribution, amplitude, params, settings, engine)
+            for ex in excitations
+        ]
+    )
+
+
+def _metrics_one(
+    variable: str,
+    values: list[float],
     excitation: str,
     distribution: str,
     amplitude: float,
@@ -129,14 +165,15 @@ def _metrics(
     settings: Settings,
     engine: str,
 ) -> np.ndarray:
-    """The metric of every value, by the batched engines (:mod:`sim.batch`).
+    """The metric of every value for one rail model (amplitude, velocity, spacing), by the
+    batched engines (:mod:`sim.batch`).
 
     Rails that the variable does not change are built once and cases that share a system are
-    run together by :func:`sim.block.block_responses` (one system for velocity, one rail input
-    for k2 and load; the eigen-decompositions stacked in one call).  An
-    amplitude only scales the unit-amplitude rails, so an amplitude sweep is one response and a
-    superposition (:class:`sim.batch.Basis`): the initial states of :class:`Settings` are all
-    linear in the rails.
+    run together by :func:`sim.block.block_responses` (one system for velocity; the
+    eigen-decompositions stacked in one call).  An amplitude only scales the unit-amplitude
+    rails, so an amplitude sweep is one response and a superposition
+    (:class:`sim.batch.Basis`): the initial states of :class:`Settings` are all linear in the
+    rails.
     """
     t = time_grid(settings.duration, settings.fs)
 
@@ -153,19 +190,13 @@ def _metrics(
         x0 = initial_state(system, u, params, excitation, settings)
         basis = Basis.build(system, [sampled], t, x0=x0[None, :], engine=engine)
         return basis.reduce(np.asarray(values)[:, None] * scale, rows)
-    shared = case_system(params, settings) if variable == "velocity" else None
+    shared = case_system(params, settings) if variable == "velocity" else None  # else spacing
     ps = _variants(params, variable, [v * scale for v in values])
     if shared:
         systems = [shared] * len(ps)
         _warn_resolution([shared], settings)
     else:
         systems = _sweep_systems(ps, settings)
-    if variable in ("k2", "load"):  # one rail input for every point
-        u, sampled = case_inputs(params, excitation, distribution, amplitude, settings)
-        x0 = [
-            initial_state(s_, u, p, excitation, settings) for p, s_ in zip(ps, systems, strict=True)
-        ]
-        return _block_metrics(systems, sampled, t, np.array(x0), settings)
     live = _live_plans(shared or systems, distribution, t)
     out = []
     for i in range(0, len(ps), RAIL_CHUNK):
@@ -236,16 +267,17 @@ def _point_inputs(ps, systems, excitation, distribution, amplitude, settings, li
     return inputs, np.array(x0), live_only
 
 
-def _block_metrics(systems, inputs, t: np.ndarray, x0: np.ndarray, settings: Settings):
+def _block_metrics(systems, inputs, t: np.ndarray, x0: np.ndarray, settings: Settings, cross=False):
     """:func:`metric` of each case of :func:`block_responses`; the literal one (max - min) from
     the engine's extremes, taken where it forms the responses (no ``(B, N)`` array)."""
     start = int(round(settings.skip * settings.fs))
+    kw = {"x0": x0, "cross": cross}
     if settings.metric == "literal" and settings.weighting == "none" and start < t.size:
-        ext = block_responses(systems, inputs, t, x0=x0, extremes=start)
+        ext = block_responses(systems, inputs, t, extremes=start, **kw)
         ptp = ext[:, 0] - ext[:, 1]  # peak_to_peak_literal of each case
         if np.all(np.isfinite(ptp)):  # else a case holds a nan or an inf: metric() says so
             return ptp
-    return block_responses(systems, inputs, t, x0=x0, reduce=lambda y: _metric_rows(y, settings))
+    return block_responses(systems, inputs, t, reduce=lambda y: _metric_rows(y, settings), **kw)
 
 
 def _metric_rows(y: np.ndarray, settings: Settings) -> np.ndarray:
@@ -348,7 +380,7 @@ def _resolve_engine(engine: str, n: int) -> str:
     return engine
 
 
-def _prepare(variable, values, excitation, distribution, amplitude, params, settings):
+def _prepare(variable, values, excitations, distribution, amplitude, params, settings):
     if variable not in VARIABLES:
         raise ValueError(f"variable = {variable!r}: must be one of {', '.join(VARIABLES)}")
     if params is None:
@@ -356,8 +388,9 @@ def _prepare(variable, values, excitation, distribution, amplitude, params, sett
 
         params = load_parameters()
     settings = settings or Settings()
-    check_case(excitation, distribution, amplitude)
-    check_budget(params, excitation, settings)
+    for excitation in excitations:
+        check_case(excitation, distribution, amplitude)
+        check_budget(params, excitation, settings)
     vals = [float(v) for v in values]
     for v in vals:
         if not np.isfinite(v):
@@ -406,14 +439,16 @@ def sweep(
     SweepPoint
     """
     vals, params, settings = _prepare(
-        variable, values, excitation, distribution, amplitude, params, settings
+        variable, values, [excitation], distribution, amplitude, params, settings
     )
     engine = _resolve_engine(engine, len(vals))
     done = 0
     for i in range(0, len(vals), chunk):
         part = vals[i : i + chunk]
-        m = _metrics(variable, part, excitation, distribution, amplitude, params, settings, engine)
-        for v, mv in zip(part, m, strict=True):
+        m = _metrics(
+            variable, part, [excitation], distribution, amplitude, params, settings, engine
+        )
+        for v, mv in zip(part, m[0], strict=True):
             done += 1
             if progress is not None:
                 progress(done)
@@ -431,8 +466,40 @@ def sweep_array(
     engine: str = "auto",
 ) -> np.ndarray:
     """The metrics of :func:`sweep` as an array (same order as ``values``), in one batch."""
+    return sweep_arrays(
+        variable, values, [excitation], distribution, amplitude, params, settings, engine
+    )[0]
+
+
+def sweep_arrays(
+    variable: str,
+    values: Iterable[float],
+    excitations: Sequence[str],
+    distribution: str = "unilateral",
+    amplitude: float = 1e-3,
+    params: Parameters | None = None,
+    settings: Settings | None = None,
+    engine: str = "auto",
+) -> np.ndarray:
+    """:func:`sweep_array` of several rail models over the same values, ``(models, values)``.
+
+    The numbers of one :func:`sweep_array` a model; a variable that changes the car only (k2,
+    load: Fig. 14 sweeps k2 once a model) is computed for all the models in one call of the
+    block engine (the systems, eigen plans and weights once, each model's rail one more input).
+
+    Examples
+    --------
+    >>> from elevib.sim.run import Settings
+    >>> s = Settings(duration=2.0)
+    >>> both = sweep_arrays("k2", [80.0, 120.0], ["stepped", "pulsed"], settings=s)
+    >>> one = sweep_array("k2", [80.0, 120.0], excitation="pulsed", settings=s)
+    >>> bool(np.allclose(both[1], one, rtol=1e-12))
+    True
+    """
+    excitations = list(excitations)
     vals, params, settings = _prepare(
-        variable, values, excitation, distribution, amplitude, params, settings
+        variable, values, excitations, distribution, amplitude, params, settings
     )
+    # The engine by the number of points of one model's sweep: the bits of sweep_array.
     engine = _resolve_engine(engine, len(vals))
-    return _metrics(variable, vals, excitation, distribution, amplitude, params, settings, engine)
+    return _metrics(variable, vals, excitations, distribution, amplitude, params, settings, engine)
