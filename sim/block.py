@@ -75,6 +75,9 @@ __all__ = [
 BLOCK = 32
 #: Cases computed together by :func:`block_responses` (bounds its temporaries).
 BLOCK_CHUNK = 64
+#: Bytes of the carries (increments and scan) of the cases whose extremes are computed together
+#: (:func:`_chunk_extremes`; fewer groups: fewer Python steps of the scan).
+EXTREMES_BYTES = 32 << 20
 #: The share of blocks of constant input (on every live channel) from which a chunk's products
 #: treat those blocks apart (:func:`_products_constant`).
 CONSTANT_SHARE = 0.5
@@ -568,26 +571,34 @@ def _chunk_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int) ->
     wt, out = _weights(sp, cols, L)  # (Bs, C L, L + 2 n), (Bs, 2 n, L)
     wsum = wt.reshape(Bs, C, L, -1).sum(axis=2)  # a constant block's weights (_products_constant)
     G = np.empty((nb, Bc, 2 * n))
-    forms = []  # per input: (A: block values or None, the non-constant blocks, their rows)
+    # Per input: M = [the input's blocks | a case's carries], its constant blocks' values A
+    # (nb, C) or all its blocks (nb, C L) on the left, the carries filled case by case; the
+    # non-constant blocks (or None) and their rows.  Per system, the weights on M's columns.
+    forms = []
     for k, s in enumerate(inputs):
         mine = np.flatnonzero(inp_of == k)
         js = sys_of[mine]
+        Gk = G[:, mine[0] : mine[-1] + 1].reshape(nb, -1)  # a view: (nb, cases 2 n)
         wg = wt[js, :, L:].transpose(1, 0, 2).reshape(C * L, -1)  # (C L, cases 2 n)
         const = _constant_blocks(s.plus, cols, L, nb)
         if np.mean(const) >= CONSTANT_SHARE:
             nc = np.flatnonzero(~const)
-            A = np.ascontiguousarray(s.plus[cols, ::L].T)  # (nb, C): each block's first value
+            M = np.empty((nb, C + 2 * n))
+            M[:, :C] = s.plus[cols, ::L].T  # each block's first value
             R = _block_rows(s.plus, cols, nc, L)
-            Gk = A @ wsum[js, :, L:].transpose(1, 0, 2).reshape(C, -1)
+            np.matmul(M[:, :C], wsum[js, :, L:].transpose(1, 0, 2).reshape(C, -1), out=Gk)
             Gk[nc] = R @ wg
         else:
-            nc, A = None, None
-            U = np.empty((nb, C, L))
-            _blocks(s.plus, cols, L, U)
-            R = U.reshape(nb, C * L)
-            Gk = R @ wg
-        G[:, mine[0] : mine[-1] + 1] = Gk.reshape(nb, mine.size, 2 * n)
-        forms.append((A, nc, R))
+            nc, R = None, None
+            M = np.empty((nb, C * L + 2 * n))
+            _blocks(s.plus, cols, L, M[:, : C * L].reshape(nb, C, L))
+            np.matmul(M[:, : C * L], wg, out=Gk)
+        forms.append((M, nc, R))
+    weights = {}  # by the width of M's left part: [weights of those columns; carry outputs]
+    if any(f[1] is not None for f in forms):
+        weights[C] = np.concatenate((wsum[..., :L], out), axis=1)
+    if any(f[1] is None for f in forms):
+        weights[C * L] = np.concatenate((wt[..., :L], out), axis=1)
     cases, blk, seg, inc = _impulse_terms(t, inputs, sp, sys_of, inp_of, cols, x0, L)
     g = G.view(complex).reshape(nb, Bc * n)
     _add_rows(g.reshape(nb * Bc, n), blk * Bc + cases, inc)
@@ -602,15 +613,14 @@ def _chunk_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int) ->
     ext = np.empty((Bc, 2))
     for c in range(Bc):
         j, k = sys_of[c], inp_of[c]
-        A, nc, R = forms[k]
-        if A is None:
-            np.matmul(R, wt[j, :, :L], out=y)
-        else:
-            np.matmul(A, wsum[j, :, :L], out=y)
-            y[nc] = R @ wt[j, :, :L]
+        M, nc, R = forms[k]
+        w = M.shape[1] - 2 * n
+        M[:, w:] = Xf[:, c]
+        np.matmul(M, weights[w][j], out=y)  # in-block products + Re(a^i X_b), in one GEMM
+        if nc is not None:  # the non-constant blocks by their samples
+            y[nc] = R @ wt[j, :, :L] + M[nc, w:] @ out[j]
         lo, hi = bounds[c], bounds[c + 1]
         y[at[lo:hi]] += seg[lo:hi]
-        _gemm_add(y, np.ascontiguousarray(Xf[:, c]), out[j])
         if pad is not None:
             pad[:N] = sp["e"][j] @ inputs[k].slope
             y += pad.reshape(nb, L)
@@ -753,7 +763,7 @@ def block_responses(
         from elevib.sim.solver import MAX_MODAL_CONDITION
 
         bad = {id(s) for s in raw if not s.modal.condition <= MAX_MODAL_CONDITION}
-    if cross and (extremes is None or bad):  # the pairs spelled out: the engine's other paths
+    if cross and (extremes is None or bad or len(u_list) > chunk):  # the pairs spelled out
         n_s = len(sys_list)
         sys_list, u_list = sys_list * len(u_list), [u for u in u_list for _ in range(n_s)]
         raw, cross = [s for s in sys_list if isinstance(s, LinearSystem)], False
@@ -776,19 +786,25 @@ def block_responses(
     if extremes is not None:
         if B == 0:
             return np.zeros((0, 2))
+        # Cases a group: their carries within EXTREMES_BYTES (G and X: 32 bytes a mode and
+        # block), and at most `chunk` inputs (their blocks are kept through the group).
+        n_modes = max(p.n_modes for p in plans)
+        most = max(1, EXTREMES_BYTES // (32 * n_modes * -(-t.size // block)))
         plans, p_idx = _distinct(plans)
         u_list, u_idx = _distinct(u_list)
         if cross:
             n_s, n_u = p_idx.size, u_idx.size
             sys_idx, inp_idx = np.tile(p_idx, n_u), np.repeat(u_idx, n_s)
+            step = max(1, most // n_u)  # systems a group, each with every input
             groups = [
-                (np.arange(n_u)[:, None] * n_s + np.arange(i, min(i + chunk, n_s))).ravel()
-                for i in range(0, n_s, chunk)
+                (np.arange(n_u)[:, None] * n_s + np.arange(i, min(i + step, n_s))).ravel()
+                for i in range(0, n_s, step)
             ]
         else:
             sys_idx = np.zeros(B, np.int64) if one_s else p_idx
             inp_idx = np.zeros(B, np.int64) if one_u else u_idx
-            groups = [np.arange(i, min(i + chunk, B)) for i in range(0, B, chunk)]
+            step = most if one_u else min(chunk, most)
+            groups = [np.arange(i, min(i + step, B)) for i in range(0, B, step)]
         return _extremes(plans, u_list, sys_idx, inp_idx, groups, t, x0, block, start)
     out = []
     for i in range(0, B, chunk):

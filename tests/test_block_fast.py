@@ -142,3 +142,46 @@ def test_constant_blocks_equal_the_full_product(cases, layout, block):
     # relative to the response, floor 1e-15 m/s^2 (the rounding of a response at rest)
     scale = np.max(np.abs(plain), axis=1, keepdims=True) + 1e-3
     assert np.all(np.abs(split - plain) <= 1e-12 * scale)
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    cars=st.lists(case, min_size=1, max_size=3),
+    rails=st.lists(case, min_size=1, max_size=3),
+    block=st.integers(2, 70),
+    chunk=st.integers(1, 4),
+    start=st.integers(0, T.size - 1),
+    constant=st.sampled_from([None, 0.0, 2.0]),
+)
+def test_cross_pairs_every_system_with_every_input(cars, rails, block, chunk, start, constant):
+    """cross=True (extremes: weights once a system, blocks once an input) against the pairs
+    spelled out and run by the full responses (to 1e-12); constant blocks by the default
+    share, forced on and forced off."""
+    from elevib.sim import block as blk
+
+    systems = [_case(*c)[0] for c in cars]
+    made = [_case(*r) for r in rails]
+    inputs = [m[1] for m in made]
+    pairs = [(s_, m) for m in made for s_ in systems]  # input-major, as cross orders them
+    x0 = np.array([m[2] for _, m in pairs])
+    full = block_responses([s_ for s_, _ in pairs], [m[1] for _, m in pairs], T, x0=x0)
+    saved = blk.CONSTANT_SHARE
+    try:
+        blk.CONSTANT_SHARE = saved if constant is None else constant
+        kw = {"x0": x0, "block": block, "chunk": chunk, "cross": True}
+        got = block_responses(systems, inputs, T, extremes=start, **kw)
+        whole = block_responses(systems, inputs, T, **kw)
+    finally:
+        blk.CONSTANT_SHARE = saved
+    scale = np.max(np.abs(full), axis=1, keepdims=True) + 1e-3
+    assert got.shape == (len(pairs), 2)
+    assert np.all(np.abs(got - _row_extremes(full, start)) <= 1e-12 * scale)
+    assert np.all(np.abs(whole - full) <= 1e-12 * scale)
+
+
+def test_cross_checked():
+    sys_, sampled, _ = _case(2.5, 100.0, 3.8, "stepped", "unilateral", "rest")
+    with pytest.raises(ValueError, match="cross: give a sequence"):
+        block_responses(sys_, [sampled], T, cross=True, extremes=0)
+    with pytest.raises(ValueError, match=r"x0 must have shape \(4, "):
+        block_responses([sys_, sys_], [sampled, sampled], T, x0=np.zeros((2, 12)), cross=True)

@@ -104,3 +104,24 @@ def test_variants_refuse_what_parameters_refuse(p, variable, value):
         apply_variable(p, variable, value)
     with pytest.raises(ParameterError, match=str(ref.value).split(":")[0]):
         _variants(p, variable, [1.0 if variable == "load" else 1e5, value])
+
+
+@pytest.mark.parametrize(
+    ("variable", "values"),
+    [("k2", [60.0, 95.0, 150.0]), ("load", [0.0, 900.0]), ("velocity", [3.0, 4.5])],
+)
+@pytest.mark.parametrize("initial_state", ["static", "periodic"])
+def test_sweep_arrays_equal_one_sweep_a_model(p, variable, values, initial_state):
+    """Several rail models over the same values (k2 and load: one cross call of the block
+    engine) give each model's sweep_array (to 1e-12)."""
+    from elevib.sim.run import EXCITATIONS
+    from elevib.sim.sweep import sweep_arrays
+
+    s = S.replace(initial_state=initial_state)
+    got = sweep_arrays(variable, values, EXCITATIONS, params=p, settings=s)
+    assert got.shape == (len(EXCITATIONS), len(values))
+    for ex, row in zip(EXCITATIONS, got, strict=True):
+        want = sweep_array(variable, values, excitation=ex, params=p, settings=s)
+        np.testing.assert_allclose(row, want, rtol=1e-12, atol=0.0)
+    with pytest.raises(ValueError, match="excitation = 'wavy'"):
+        sweep_arrays(variable, values, ["stepped", "wavy"], params=p, settings=s)
