@@ -379,11 +379,47 @@ def _impulse_terms(t, inputs, sp: dict, sys_of, inp_of, cols, x0, L: int):
     j = sys_of[cases]
     eps = cm[j] * delta
     blk, ps = q // L, q % L
-    tab = np.zeros((lam.shape[0], n, 2 * L), complex)
-    tab[..., L:] = _powers(lam, h, np.arange(L))  # a^d at L + d, zero for d < 0
-    lagidx = L + np.arange(L)[None, :] - ps[:, None]  # (M, L)
-    seg = np.einsum("mn,mln->ml", eps, tab[j[:, None], :, lagidx]).real
-    return cases, blk, seg, eps * np.exp(lam[j] * (h * (L - ps))[:, None])
+    return (
+        cases,
+        blk,
+        _in_block(eps, lam, h, j, ps, L),
+        eps * np.exp(lam[j] * (h * (L - ps))[:, None]),
+    )
+
+
+#: Largest ``|a^-d|`` (``d < L``) for which :func:`_in_block` factors ``a^(l - d)``.
+SHIFT_MAX = 50.0
+
+
+def _in_block(eps, lam, h: float, j, ps, L: int) -> np.ndarray:
+    """``Re(sum_m eps_m a_m^(l - d))`` for ``l = d .. L - 1`` (zero before), each impulse
+    ``eps`` (M, n) of system ``j`` at position ``d = ps`` in its block: (M, L).
+
+    As ``(eps a^-d) . a^l``, ``[Re, Im]`` against the table ``[Re a^l; -Im a^l]``: one GEMM a
+    system (the impulses sorted by it); the direct sum over a gathered table of ``a^(l - d)``
+    where ``|a^-d|`` could exceed ``e^SHIFT_MAX`` (strongly damped modes).
+    """
+    M, n = eps.shape
+    shift = -lam[j] * (h * ps)[:, None]
+    if M == 0 or np.max(shift.real) > SHIFT_MAX:
+        tab = np.zeros((lam.shape[0], n, 2 * L), complex)
+        tab[..., L:] = _powers(lam, h, np.arange(L))  # a^d at L + d, zero for d < 0
+        lagidx = L + np.arange(L)[None, :] - ps[:, None]  # (M, L)
+        return np.einsum("mn,mln->ml", eps, tab[j[:, None], :, lagidx]).real
+    pw = _powers(lam, h, np.arange(L))  # (systems, n, L)
+    tab = np.empty((lam.shape[0], n, 2, L))
+    tab[:, :, 0], tab[:, :, 1] = pw.real, -pw.imag
+    tab = tab.reshape(lam.shape[0], 2 * n, L)
+    order = np.argsort(j, kind="stable")
+    e = (eps * np.exp(shift))[order].view(float)  # (M, 2 n): Re, Im side by side
+    bounds = np.searchsorted(j[order], np.arange(lam.shape[0] + 1))
+    part = np.empty((M, L))
+    for s in np.flatnonzero(bounds[1:] > bounds[:-1]):
+        np.matmul(e[bounds[s] : bounds[s + 1]], tab[s], out=part[bounds[s] : bounds[s + 1]])
+    seg = np.empty((M, L))
+    seg[order] = part
+    seg[np.arange(L)[None, :] < ps[:, None]] = 0.0
+    return seg
 
 
 def _summed_rows(rows: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -185,3 +185,33 @@ def test_cross_checked():
         block_responses(sys_, [sampled], T, cross=True, extremes=0)
     with pytest.raises(ValueError, match=r"x0 must have shape \(4, "):
         block_responses([sys_, sys_], [sampled, sampled], T, x0=np.zeros((2, 12)), cross=True)
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    seed=st.integers(0, 2**32 - 1),
+    n_sys=st.integers(1, 4),
+    m=st.integers(0, 12),
+    L=st.integers(2, 40),
+    damping=st.floats(0.1, 400.0),
+)
+def test_in_block_factored_equals_direct(seed, n_sys, m, L, damping):
+    """The impulses' in-block part as (eps a^-d) . a^l, a GEMM a system, against the direct
+    sum over a table of a^(l - d) (SHIFT_MAX forced off), to 1e-12 of the largest term."""
+    from elevib.sim import block as blk
+
+    rng = np.random.default_rng(seed)
+    lam = -rng.uniform(0.1, damping, (n_sys, 3)) + 1j * rng.uniform(0.0, 500.0, (n_sys, 3))
+    eps = rng.normal(size=(m, 3)) + 1j * rng.normal(size=(m, 3))
+    j, ps, h = rng.integers(0, n_sys, m), rng.integers(0, L, m), 1e-3
+    got = blk._in_block(eps, lam, h, j, ps, L)
+    saved = blk.SHIFT_MAX
+    try:
+        blk.SHIFT_MAX = -1.0  # the direct sum always
+        want = blk._in_block(eps, lam, h, j, ps, L)
+    finally:
+        blk.SHIFT_MAX = saved
+    assert got.shape == want.shape == (m, L)
+    assert np.all(got[np.arange(L)[None, :] < ps[:, None]] == 0.0)  # exact: set to zero
+    scale = np.abs(eps).sum(axis=1, keepdims=True) + 1e-300
+    assert np.all(np.abs(got - want) <= 1e-12 * scale)
