@@ -135,17 +135,17 @@ def restrict_plan(plan: ModalPlan, channels: np.ndarray) -> ModalPlan:
     block engine gives the responses of the full inputs whose other rows are zero: they only
     ever add exact zeros.
     """
-    from dataclasses import replace
-
     c = np.asarray(channels)
-    return replace(
-        plan,
+    new = object.__new__(ModalPlan)  # dataclasses.replace without its __init__ (frozen fields)
+    new.__dict__.update(
+        plan.__dict__,
         Gm=np.ascontiguousarray(plan.Gm[:, c]),
         p_minus=np.ascontiguousarray(plan.p_minus[:, c]),
         p_plus=np.ascontiguousarray(plan.p_plus[:, c]),
         d=plan.d[c],
         e=plan.e[c],
     )
+    return new
 
 
 def fill_modal_forms(systems: Sequence[LinearSystem]) -> list[LinearSystem]:
@@ -234,6 +234,8 @@ def _plans_of_group(uniq: list[LinearSystem], h: float, output: str) -> dict[int
     P1 = (c * alpha[..., None] * Gm).real
     P2 = (ac * beta[..., None] * Gm).real
     P3 = (ac * alpha[..., None] * Gm).real
+    p_minus = np.concatenate((P0, P2), axis=1)  # (B, 2 n, n_in): each [b] is contiguous
+    p_plus = np.concatenate((P1, P3), axis=1)
     for b, s in enumerate(uniq):
         made[id(s)] = ModalPlan(
             system=s,
@@ -246,8 +248,8 @@ def _plans_of_group(uniq: list[LinearSystem], h: float, output: str) -> dict[int
             Gm=Gm[b],
             Cm=cm[b],
             W=W[b],
-            p_minus=np.ascontiguousarray(np.vstack((P0[b], P2[b]))),
-            p_plus=np.ascontiguousarray(np.vstack((P1[b], P3[b]))),
+            p_minus=p_minus[b],
+            p_plus=p_plus[b],
             c1=-2.0 * a[b].real,
             c2=np.abs(a[b]) ** 2,
             d=np.array(s.D[rows[b]], dtype=float),
@@ -558,9 +560,12 @@ def _block_rows(x: np.ndarray, cols: np.ndarray, blocks: np.ndarray, L: int) -> 
     """The rows of :func:`_blocks` for ``blocks`` only: (len(blocks), C L), zero padded."""
     N = x.shape[1]
     idx = blocks[:, None] * L + np.arange(L)  # (m, L)
-    v = x[cols][:, np.minimum(idx, N - 1)]  # (C, m, L)
-    v[:, idx >= N] = 0.0
-    return v.transpose(1, 0, 2).reshape(blocks.size, cols.size * L)
+    v = np.empty((blocks.size, cols.size, L))
+    for c, r in enumerate(cols):  # those samples only
+        np.take(x[r], idx, out=v[:, c], mode="clip")
+    for i in np.flatnonzero(idx[:, -1] >= N):  # the partial last block (zero padded)
+        v[i, :, N - idx[i, 0] :] = 0.0
+    return v.reshape(blocks.size, cols.size * L)
 
 
 def _gemm_add(c: np.ndarray, a: np.ndarray, b: np.ndarray) -> None:
