@@ -611,7 +611,10 @@ def _chunk_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int) ->
     C = cols.size
     wt, out = _weights(sp, cols, L)  # (Bs, C L, L + 2 n), (Bs, 2 n, L)
     wsum = wt.reshape(Bs, C, L, -1).sum(axis=2)  # a constant block's weights (_products_constant)
-    G = np.empty((nb, Bc, 2 * n))
+    # G[b + 1]: the carry increments of block b, case by case (Re, Im side by side); G[0] = 0:
+    # the scan then turns G into the carries in place (G[b] = X_b).
+    G = np.empty((nb + 1, Bc, 2 * n))
+    G[0] = 0.0
     # Per input: M = [the input's blocks | a case's carries], its constant blocks' values A
     # (nb, C) or all its blocks (nb, C L) on the left, the carries filled case by case; the
     # non-constant blocks (or None) and their rows.  Per system, the weights on M's columns.
@@ -619,7 +622,7 @@ def _chunk_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int) ->
     for k, s in enumerate(inputs):
         mine = np.flatnonzero(inp_of == k)
         js = sys_of[mine]
-        Gk = G[:, mine[0] : mine[-1] + 1].reshape(nb, -1)  # a view: (nb, cases 2 n)
+        Gk = G[1:, mine[0] : mine[-1] + 1].reshape(nb, -1)  # a view: (nb, cases 2 n)
         wg = wt[js, :, L:].transpose(1, 0, 2).reshape(C * L, -1)  # (C L, cases 2 n)
         const = _constant_blocks(s.plus, cols, L, nb)
         if np.mean(const) >= CONSTANT_SHARE:
@@ -641,10 +644,10 @@ def _chunk_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int) ->
     if any(f[1] is None for f in forms):
         weights[C * L] = np.concatenate((wt[..., :L], out), axis=1)
     cases, blk, seg, inc = _impulse_terms(t, inputs, sp, sys_of, inp_of, cols, x0, L)
-    g = G.view(complex).reshape(nb, Bc * n)
-    _add_rows(g.reshape(nb * Bc, n), blk * Bc + cases, inc)
-    X = _scan_rows(np.exp(sp["lam"][sys_of] * (float(sp["h"]) * L)).reshape(-1), g)
-    Xf = X.view(float).reshape(nb, Bc, 2 * n)
+    g = G.view(complex).reshape(nb + 1, Bc * n)
+    _add_rows(g.reshape((nb + 1) * Bc, n), (blk + 1) * Bc + cases, inc)
+    _scan_in_place(np.exp(sp["lam"][sys_of] * (float(sp["h"]) * L)).reshape(-1), g[:nb])
+    Xf = G[:nb]  # (nb, Bc, 2 n): the carries
     at, seg = _summed_rows(cases * nb + blk, seg)  # each case's impulse rows, summed, in order
     bounds = np.searchsorted(at // nb, np.arange(Bc + 1))
     at %= nb
@@ -690,17 +693,14 @@ def _extremes(plans, inputs, sys_idx, inp_idx, groups, t, x0, L: int, start: int
     return ext
 
 
-def _scan_rows(aL: np.ndarray, g: np.ndarray) -> np.ndarray:
-    """The carries ``X`` (nb, m) of :func:`_scan` on block-major rows: ``X_0 = 0``,
-    ``X_b+1 = aL X_b + g_b`` (``aL``: (m,)); each step's operands are contiguous."""
-    X = np.empty(g.shape, complex)
-    X[0] = 0.0
+def _scan_in_place(aL: np.ndarray, Z: np.ndarray) -> None:
+    """The carries of :func:`_scan` on block-major rows, in place: ``Z`` (nb, m) holds
+    ``[0, g_0, .., g_nb-2]`` and becomes ``X`` (``X_b+1 = aL X_b + g_b``, ``aL``: (m,)); each
+    step's operands are contiguous rows."""
     mul, add = np.multiply, np.add
-    for b in range(1, g.shape[0]):
-        xb = X[b]
-        mul(X[b - 1], aL, out=xb)
-        add(xb, g[b - 1], out=xb)
-    return X
+    for b in range(1, Z.shape[0]):
+        zb = Z[b]
+        add(zb, mul(Z[b - 1], aL), out=zb)
 
 
 def _distinct(objs: list) -> tuple[list, np.ndarray]:

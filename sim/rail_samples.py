@@ -78,7 +78,9 @@ def _merged(prof, offsets, v0, signs, t_end):
     index = np.empty(times.size, np.int64)
     index[order] = cluster
     s = offsets[case_of].T + v0[case_of] * T  # (4, K)
-    left = signs[:, None] * np.vstack([prof.value(s[c]) for c in range(4)])
+    left = np.zeros((4, T.size))  # the channels of zero sign stay zero
+    for c in np.flatnonzero(signs != 0.0):
+        left[c] = signs[c] * prof.value(s[c])
     right = left.copy()
     for c in np.flatnonzero(signs != 0.0):
         own = np.flatnonzero(chan == c)
@@ -87,9 +89,6 @@ def _merged(prof, offsets, v0, signs, t_end):
         fi, la = _first_last(j)
         left[c, j[fi]] = signs[c] * lft[own][fi]
         right[c, j[la]] = signs[c] * rgt[own][la]
-    zero = signs == 0.0
-    left[zero] = 0.0
-    right[zero] = 0.0
     return T, case_of, left, right
 
 
