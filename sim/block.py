@@ -470,7 +470,7 @@ def _block_chunk(plans, inputs, t, x0, L: int) -> np.ndarray:
     C = cols.size
     # Y[i, b]: in-block response of case i in block b, g[i, b]: its carry increment (complex),
     # case-major, so that each case's samples are contiguous rows.
-    const = [_constant_blocks(s.plus, cols, L, nb) for s in inputs]
+    const = [_constant_blocks(s, cols, L, nb) for s in inputs]
     if np.mean(const) >= CONSTANT_SHARE:
         Y, g = _products_constant(inputs, const, cols, wt, L, B, shared_u, shared_s)
     else:
@@ -513,14 +513,29 @@ def _products(U, wt, L, B, shared_u, shared_s) -> tuple[np.ndarray, np.ndarray]:
     return tuple(np.matmul(U, wt[..., c]) for c in cols)
 
 
-def _constant_blocks(x: np.ndarray, cols: np.ndarray, L: int, nb: int) -> np.ndarray:
-    """``(nb,)``: True where block ``b`` of the rows ``cols`` of ``x`` (n_in, N) is constant on
-    every channel (exact comparisons; a partial last block is zero padded: not constant)."""
+def _constant_blocks(s: SampledInput, cols: np.ndarray, L: int, nb: int) -> np.ndarray:
+    """``(nb,)``: True where block ``b`` of the rows ``cols`` of ``s.plus`` (n_in, N) is constant
+    on every channel (a partial last block is zero padded: not constant).
+
+    Exact comparisons of the samples; or, for an input whose slopes are one zero (an array of
+    zero strides: a rail of steps, :func:`sim.rail_samples.sample_rails_many`) and whose
+    builder lists its jumps, from the samples alone where ``u+`` may change: a knot on the
+    grid (a jump) or strictly inside the interval before (a cut interval), none read from
+    ``plus``.  The second may call a block with a knot of no step non-constant: its product is
+    then taken by its samples (the same numbers up to rounding).
+    """
+    x = s.plus
     N = x.shape[1]
     changes = np.zeros(nb, bool)
-    for c in cols:
-        j = np.flatnonzero(x[c, 1:] != x[c, :-1])  # samples j and j + 1 differ
-        changes[j[j % L != L - 1] // L] = True  # both in block j // L
+    sl = s.slope
+    if s.jumps is not None and sl.size and not any(sl.strides) and sl.flat[0] == 0.0:
+        j = np.concatenate((s.jumps, s.sub_k + 1))  # plus[j] may differ from plus[j - 1]
+        j = j[(j > 0) & (j < N)]
+        changes[(j[j % L != 0] - 1) // L] = True  # samples j - 1 and j in one block
+    else:
+        for c in cols:
+            j = np.flatnonzero(x[c, 1:] != x[c, :-1])  # samples j and j + 1 differ
+            changes[j[j % L != L - 1] // L] = True  # both in block j // L
     if N % L:
         changes[-1] = True
     return ~changes
@@ -624,7 +639,7 @@ def _chunk_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int) ->
         js = sys_of[mine]
         Gk = G[1:, mine[0] : mine[-1] + 1].reshape(nb, -1)  # a view: (nb, cases 2 n)
         wg = wt[js, :, L:].transpose(1, 0, 2).reshape(C * L, -1)  # (C L, cases 2 n)
-        const = _constant_blocks(s.plus, cols, L, nb)
+        const = _constant_blocks(s, cols, L, nb)
         if np.mean(const) >= CONSTANT_SHARE:
             nc = np.flatnonzero(~const)
             M = np.empty((nb, C + 2 * n))

@@ -157,7 +157,7 @@ def sample_rails_many(
         slope = np.zeros((n, n_rows, N))
         dt = np.tile(t, n) - np.repeat(T[seg], counts)  # t - T[j] of sample_input
     else:  # a rail of steps: every case's slopes are one read-only array of zeros
-        slope = np.broadcast_to(np.zeros((n_rows, N)), (n, n_rows, N))
+        slope = np.broadcast_to(np.zeros(()), (n, n_rows, N))  # zero strides: provably zero
     for c in live:
         if linear:
             sl = np.repeat(seg_slope[c], counts)

@@ -215,3 +215,34 @@ def test_in_block_factored_equals_direct(seed, n_sys, m, L, damping):
     assert np.all(got[np.arange(L)[None, :] < ps[:, None]] == 0.0)  # exact: set to zero
     scale = np.abs(eps).sum(axis=1, keepdims=True) + 1e-300
     assert np.all(np.abs(got - want) <= 1e-12 * scale)
+
+
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    points=st.lists(st.tuples(st.floats(1.5, 6.0), st.floats(2.8, 5.0)), min_size=1, max_size=4),
+    ex=st.sampled_from(["stepped", "pulsed"]),
+    block=st.integers(2, 70),
+)
+def test_constant_blocks_of_a_rail_of_steps_from_its_knots(points, ex, block):
+    """A rail of steps (zero-stride slopes, jumps listed) has its constant blocks found from
+    its jumps and cut intervals: never a block the samples' comparison finds non-constant
+    (the engine's exactness), and here, where every knot is a step, the very same blocks."""
+    from dataclasses import replace
+
+    from elevib.sim.block import _constant_blocks
+    from elevib.sim.excitation import channel_offsets, distribution_signs, make_profile
+    from elevib.sim.rail_samples import sample_rails_many
+
+    ps = [P.replace(v0=v0).with_spacing(L) for v0, L in points]
+    prof = make_profile(ex, 1e-3, P.delta_l, S.period)
+    offsets = np.array([channel_offsets(p, S.lead) for p in ps])
+    signs = distribution_signs("unilateral")
+    nb = -(-T.size // block)
+    cols = np.arange(2)
+    v0 = np.array([p.v0 for p in ps])
+    for u in sample_rails_many(prof, offsets, v0, signs, S.duration, T, live_only=True):
+        assert not any(u.slope.strides)  # the knowledge the fast path takes
+        by_samples = _constant_blocks(replace(u, slope=np.zeros_like(u.slope)), cols, block, nb)
+        fast = _constant_blocks(u, cols, block, nb)
+        assert not np.any(fast & ~by_samples)
+        np.testing.assert_array_equal(fast, by_samples)
