@@ -36,9 +36,9 @@ from elevib.sim.solver import ENGINES, time_grid
 #: Sweeps of at least this many points import ``scipy.signal`` for its faster ``lfilter``.
 LFILTER_POINTS = 750
 #: Points whose sampled rails are built and run together in a velocity or spacing sweep (their
-#: arrays, the live rows of 20001 samples each by default, stay under glibc's mmap threshold:
-#: reused).
-RAIL_CHUNK = 32
+#: arrays, the live rows of 20001 samples each by default, 15 MB each, stay under the mmap
+#: threshold that sim._alloc.tune sets: reused; 48 measured ~8 % faster than 32 on Fig. 13).
+RAIL_CHUNK = 48
 
 
 @dataclass(frozen=True)
