@@ -125,3 +125,23 @@ def test_sweep_arrays_equal_one_sweep_a_model(p, variable, values, initial_state
         np.testing.assert_allclose(row, want, rtol=1e-12, atol=0.0)
     with pytest.raises(ValueError, match="excitation = 'wavy'"):
         sweep_arrays(variable, values, ["stepped", "wavy"], params=p, settings=s)
+
+
+def test_amplitude_sweep_equals_its_scaled_responses_exactly(p):
+    """The literal metric of an amplitude sweep from the unit response's max and min (rounding
+    is monotone) is the peak-to-peak of each scaled response, bit for bit."""
+    from elevib.sim.batch import Basis
+    from elevib.sim.run import case_inputs, case_system, initial_state
+    from elevib.sim.solver import time_grid
+    from elevib.sim.sweep import _metric_rows
+
+    values = [0.3, 1.0, 2.7, 3.5]
+    for ex in ("sinusoidal", "stepped"):
+        got = sweep_array("amplitude", values, excitation=ex, params=p, settings=S)
+        system = case_system(p, S)
+        u, sampled = case_inputs(p, ex, "unilateral", 1.0, S)
+        x0 = initial_state(system, u, p, ex, S)
+        t = time_grid(S.duration, S.fs)
+        basis = Basis.build(system, [sampled], t, x0=x0[None, :], engine="lapack")
+        want = basis.reduce(np.array(values)[:, None] * 1e-3, lambda y: _metric_rows(y, S))
+        np.testing.assert_array_equal(got, want)
