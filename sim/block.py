@@ -541,6 +541,26 @@ def _constant_blocks(s: SampledInput, cols: np.ndarray, L: int, nb: int) -> np.n
     return ~changes
 
 
+def _affine_blocks(s: SampledInput, cols: np.ndarray, L: int, nb: int) -> np.ndarray:
+    """``(nb,)``: True where block ``b`` of the rows ``cols`` of ``s`` holds no knot: the slope
+    is one value over its intervals, ``u+`` has no jump after its first sample and no knot cuts
+    an interval inside it (exact comparisons), so its samples are ``A + r h u'`` (to the
+    rounding of the grid: the segment's line read at ``t_bL + r h``).  A block with a knot on
+    its last interval is called not affine (the price of one test for all channels)."""
+    N = s.plus.shape[1]
+    changes = np.zeros(nb, bool)
+    for c in cols:
+        j = np.flatnonzero(s.slope[c, 1:] != s.slope[c, :-1]) + 1  # slope j differs from j - 1
+        j = np.concatenate((j, np.flatnonzero(s.plus[c] != s.minus[c])))  # and jumps at j
+        j = j[(j > 0) & (j % L != 0)]
+        changes[(j - 1) // L] = True  # samples j - 1 and j in one block
+    k = s.sub_k  # a knot strictly inside interval k (samples k and k + 1)
+    changes[k[k % L != L - 1] // L] = True
+    if N % L:
+        changes[-1] = True
+    return ~changes
+
+
 def _products_constant(inputs, const, cols, wt, L, B, shared_u, shared_s):
     """:func:`_products` where most blocks hold a constant input (a rail of steps).
 
@@ -630,34 +650,51 @@ def _chunk_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int) ->
     # the scan then turns G into the carries in place (G[b] = X_b).
     G = np.empty((nb + 1, Bc, 2 * n))
     G[0] = 0.0
-    # Per input: M = [the input's blocks | a case's carries], its constant blocks' values A
-    # (nb, C) or all its blocks (nb, C L) on the left, the carries filled case by case; the
-    # non-constant blocks (or None) and their rows.  Per system, the weights on M's columns.
+    # Per input: M = [the input's blocks | a case's carries], on the left the values A (nb, C)
+    # of its blocks (mode "constant"), or A and their steps D = h u' (nb, 2 C) ("affine": a
+    # block whose samples lie on one line a channel, u_r = A + r D), or all its samples
+    # (nb, C L); the carries are filled case by case.  The blocks of neither kind (or None)
+    # and their samples.  Per mode and system, the weights on M's columns.
+    ramp = np.arange(L, dtype=float)
+    wramp = np.einsum("r,bcrk->bck", ramp, wt.reshape(Bs, C, L, -1))  # sum_r r wt[(c, r)]
+    lefts = {  # the weights of M's left part, by mode: (block values, carries)
+        "constant": (wsum,),
+        "affine": (wsum, wramp),
+        "samples": (wt,),
+    }
     forms = []
     for k, s in enumerate(inputs):
         mine = np.flatnonzero(inp_of == k)
         js = sys_of[mine]
         Gk = G[1:, mine[0] : mine[-1] + 1].reshape(nb, -1)  # a view: (nb, cases 2 n)
         wg = wt[js, :, L:].transpose(1, 0, 2).reshape(C * L, -1)  # (C L, cases 2 n)
-        const = _constant_blocks(s, cols, L, nb)
-        if np.mean(const) >= CONSTANT_SHARE:
-            nc = np.flatnonzero(~const)
-            M = np.empty((nb, C + 2 * n))
-            M[:, :C] = s.plus[cols, ::L].T  # each block's first value
+        mode, blocks = "constant", _constant_blocks(s, cols, L, nb)
+        if np.mean(blocks) < CONSTANT_SHARE:
+            mode, blocks = "affine", _affine_blocks(s, cols, L, nb)
+        if np.mean(blocks) >= CONSTANT_SHARE:
+            nc = np.flatnonzero(~blocks)
+            parts = [s.plus[cols, ::L].T]  # each block's first value
+            if mode == "affine":
+                parts.append(s.slope[cols, ::L].T * float(sp["h"]))  # its step a sample
+            w = len(parts) * C
+            M = np.empty((nb, w + 2 * n))
+            for q, part in enumerate(parts):
+                M[:, q * C : (q + 1) * C] = part
+            lw = np.concatenate([x[js, :, L:] for x in lefts[mode]], axis=1)  # (cases, w, 2 n)
+            np.matmul(M[:, :w], lw.transpose(1, 0, 2).reshape(w, -1), out=Gk)
             R = _block_rows(s.plus, cols, nc, L)
-            np.matmul(M[:, :C], wsum[js, :, L:].transpose(1, 0, 2).reshape(C, -1), out=Gk)
             Gk[nc] = R @ wg
         else:
-            nc, R = None, None
+            mode, nc, R = "samples", None, None
             M = np.empty((nb, C * L + 2 * n))
             _blocks(s.plus, cols, L, M[:, : C * L].reshape(nb, C, L))
             np.matmul(M[:, : C * L], wg, out=Gk)
-        forms.append((M, nc, R))
-    weights = {}  # by the width of M's left part: [weights of those columns; carry outputs]
-    if any(f[1] is not None for f in forms):
-        weights[C] = np.concatenate((wsum[..., :L], out), axis=1)
-    if any(f[1] is None for f in forms):
-        weights[C * L] = np.concatenate((wt[..., :L], out), axis=1)
+        forms.append((M, nc, R, mode))
+    # [weights of M's left part; carry outputs] of each system, by mode
+    weights = {
+        m: np.concatenate([x[..., :L] for x in lefts[m]] + [out], axis=1)
+        for m in {f[3] for f in forms}
+    }
     cases, blk, seg, inc = _impulse_terms(t, inputs, sp, sys_of, inp_of, cols, x0, L)
     g = G.view(complex).reshape(nb + 1, Bc * n)
     _add_rows(g.reshape((nb + 1) * Bc, n), (blk + 1) * Bc + cases, inc)
@@ -672,11 +709,11 @@ def _chunk_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int) ->
     ext = np.empty((Bc, 2))
     for c in range(Bc):
         j, k = sys_of[c], inp_of[c]
-        M, nc, R = forms[k]
+        M, nc, R, mode = forms[k]
         w = M.shape[1] - 2 * n
         M[:, w:] = Xf[:, c]
-        np.matmul(M, weights[w][j], out=y)  # in-block products + Re(a^i X_b), in one GEMM
-        if nc is not None:  # the non-constant blocks by their samples
+        np.matmul(M, weights[mode][j], out=y)  # in-block products + Re(a^i X_b), in one GEMM
+        if nc is not None:  # the other blocks by their samples
             y[nc] = R @ wt[j, :, :L] + M[nc, w:] @ out[j]
         lo, hi = bounds[c], bounds[c + 1]
         y[at[lo:hi]] += seg[lo:hi]

@@ -246,3 +246,26 @@ def test_constant_blocks_of_a_rail_of_steps_from_its_knots(points, ex, block):
         fast = _constant_blocks(u, cols, block, nb)
         assert not np.any(fast & ~by_samples)
         np.testing.assert_array_equal(fast, by_samples)
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(c=case, block=st.integers(2, 70), start=st.integers(0, T.size - 1))
+def test_affine_blocks_lie_on_a_line_and_give_the_full_extremes(c, block, start):
+    """A block called affine has its samples on the line A + r h u' (to rounding, 1e-12 of the
+    input); the extremes by the affine blocks equal those of the full responses (1e-12)."""
+    from elevib.sim.block import _affine_blocks
+
+    sys_, sampled, x0 = _case(*c)
+    cols = np.flatnonzero(np.any(sampled.plus != 0.0, axis=1))
+    nb = -(-T.size // block)
+    aff = _affine_blocks(sampled, cols, block, nb)
+    h = float(T[1] - T[0])
+    scale = np.max(np.abs(sampled.plus)) + 1e-300
+    for b in np.flatnonzero(aff):
+        u = sampled.plus[cols, b * block : (b + 1) * block]
+        line = u[:, :1] + np.arange(block) * h * sampled.slope[cols, b * block : b * block + 1]
+        assert np.all(np.abs(u - line) <= 1e-12 * scale)
+    full = block_responses([sys_], [sampled], T, x0=x0[None], block=block)
+    got = block_responses([sys_], [sampled], T, x0=x0[None], block=block, extremes=start)
+    ref = _row_extremes(full, start)
+    assert np.all(np.abs(got - ref) <= 1e-12 * (np.max(np.abs(full)) + 1e-3))
