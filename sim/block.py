@@ -66,9 +66,18 @@ __all__ = [
 #
 # A block whose input u_b is constant (A_c on channel c: a rail of steps between its joints)
 # has the product sum_c A_c (sum_r [T^T | Gamma^T][(c, r)]): 2 C (L + 2 n) flops a block
-# instead of a sample (see _products_constant).  The results are consumed case by case: Re(a^i X)
-# is added in place by one dgemm (beta = 1) and, for a sweep's metric, only the max and min of
-# the case are kept (extremes), while its samples are still in cache.
+# instead of a sample (see _products_constant); a block on one line a channel (u_r = A_c + r D_c:
+# a piecewise-linear rail between its knots) has A_c sum_r [..][(c, r)] + D_c sum_r r [..][(c, r)].
+# The responses are consumed case by case: Re(a^i X) is added in place by one dgemm (beta = 1).
+#
+# For a sweep's metric only the max and min of each case are kept (extremes=, _chunk_extremes):
+# the same arithmetic ordered for the reduction.  The carry increments of all the cases of a
+# group first, block-major (G[b, case]: one GEMM an input against the Gamma of all its systems),
+# the scan in place over those rows (contiguous operands a step), then each case's samples, as
+# one product [its blocks' values (and steps) | its carries X_b] @ [summed weights; Re a^i] into a
+# reused buffer in cache, plus the impulses' in-block part ((eps a^-q) . a^i: one GEMM a system),
+# reduced at once.  Weights are made once a system and blocks once an input (cross=True: every
+# system with every input, the four rail models of Fig. 14 against the same 181 cars).
 
 #: Samples per block of :func:`block_responses` (flops grow with it, the scan's Python steps
 #: shrink with it).
