@@ -27,7 +27,8 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from elevib.sim.batch import ModalPlan, _check_grid, modal_plan
-from elevib.sim.solver import SampledInput, _foh_weights, _interior_corrections
+from elevib.sim.block_impulses import _add_rows, _impulse_terms, _powers
+from elevib.sim.solver import SampledInput, _foh_weights
 from elevib.sim.system import LinearSystem
 
 __all__ = [
@@ -70,7 +71,7 @@ __all__ = [
 # a piecewise-linear rail between its knots) has A_c sum_r [..][(c, r)] + D_c sum_r r [..][(c, r)].
 # The responses are consumed case by case: Re(a^i X) is added in place by one dgemm (beta = 1).
 #
-# For a sweep's metric only the max and min of each case are kept (extremes=, _chunk_extremes):
+# For a sweep's metric only the max and min of each case are kept (extremes=, sim.block_extremes):
 # the same arithmetic ordered for the reduction.  The carry increments of all the cases of a
 # group first, block-major (G[b, case]: one GEMM an input against the Gamma of all its systems),
 # the scan in place over those rows (contiguous operands a step), then each case's samples, as
@@ -84,9 +85,6 @@ __all__ = [
 BLOCK = 32
 #: Cases computed together by :func:`block_responses` (bounds its temporaries).
 BLOCK_CHUNK = 64
-#: Bytes of the carries (increments and scan) of the cases whose extremes are computed together
-#: (:func:`_chunk_extremes`; fewer groups: fewer Python steps of the scan).
-EXTREMES_BYTES = 32 << 20
 #: The share of blocks of constant input (on every live channel) from which a chunk's products
 #: treat those blocks apart (:func:`_products_constant`).
 CONSTANT_SHARE = 0.5
@@ -295,11 +293,6 @@ def _stack_plans(plans: Sequence[ModalPlan]) -> dict[str, np.ndarray]:
     }
 
 
-def _powers(lam: np.ndarray, h: float, k: np.ndarray) -> np.ndarray:
-    """``a^k = exp(lam h k)`` for each case and mode, shape ``lam.shape + k.shape``."""
-    return np.exp(lam[..., None] * (h * k))
-
-
 def _weights(sp: dict, cols: np.ndarray, L: int) -> tuple[np.ndarray, np.ndarray]:
     """``[T^T | Gamma^T]`` of each case, shape (B, C L, L + 2 n) (``Gamma`` as interleaved
     real and imaginary parts), and ``[Re a^i; -Im a^i]`` (B, 2 n, L), interleaved alike."""
@@ -340,113 +333,6 @@ def _blocks(x: np.ndarray, rows: np.ndarray, L: int, out: np.ndarray) -> None:
         out[full, :, : N - full * L] = x[rows, full * L :]
 
 
-def _impulses(
-    t, s: SampledInput, sp: dict, cases: slice | np.ndarray, cols: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
-    """Modal impulses of one input for the systems ``cases`` of ``sp`` (a slice or indices):
-    sample indices (M,) and ``delta`` (b, M, n) (see above; the initial state is added by the
-    caller).  ``cols``: the channels that are not zero (the others have no jumps)."""
-    lam, gm, al, be = (sp[k][cases] for k in ("lam", "Gm", "alpha", "beta"))
-    qs = [np.zeros(1, np.int64)]
-    ds = [-be[..., None] * (gm @ s.plus[:, :1])]  # (b, n, 1)
-    if s.jumps is not None:  # the builder's candidates: the samples where u+ may differ from u-
-        jq = np.unique(s.jumps[s.jumps > 0])  # u-_0 is never used
-        jq = jq[np.any(s.plus[:, jq] != s.minus[:, jq], axis=0)]
-    else:
-        jumps = np.zeros(s.plus.shape[1], bool)
-        for c in cols:  # exact: u+ - u- is zero exactly where u+ == u- (finite values)
-            jumps |= s.plus[c] != s.minus[c]
-        jumps[0] = False  # u-_0 is never used
-        jq = np.flatnonzero(jumps)
-    if jq.size:
-        qs.append(jq)
-        ds.append(-be[..., None] * (gm @ (s.plus[:, jq] - s.minus[:, jq])))
-    if s.sub_k.size:
-        ck, corr = _interior_corrections(t, s, lam, gm, al, be)
-        qs.append(ck + 1)
-        ds.append(corr)
-    return np.concatenate(qs), np.concatenate(ds, axis=-1).transpose(0, 2, 1)
-
-
-def _impulse_terms(t, inputs, sp: dict, sys_of, inp_of, cols, x0, L: int):
-    """The modal impulses of the cases ``(sp[sys_of[c]], inputs[inp_of[c]])``: the initial
-    state (``x0``, one row a case, or None), the jumps on the grid and the cut intervals (see
-    above).  Returns, one row an impulse: its case and block, its contribution to the block's
-    samples (M, L) and to the carry at the block's end (M, n)."""
-    lam, cm, h = sp["lam"], sp["Cm"], float(sp["h"])
-    n = lam.shape[1]
-    qs, ds, cs = [], [], []
-    for k, s in enumerate(inputs):
-        mine = np.flatnonzero(inp_of == k)
-        q, delta = _impulses(t, s, sp, sys_of[mine], cols)  # delta: (cases, M, n)
-        qs.append(np.tile(q, mine.size))
-        ds.append(delta.reshape(-1, n))
-        cs.append(np.repeat(mine, q.size))
-    q, delta, cases = (np.concatenate(x) for x in (qs, ds, cs))
-    if x0 is not None:  # every case has one impulse at q = 0: the first of them, in case order
-        at0 = np.flatnonzero(q == 0)
-        first = at0[np.unique(cases[at0], return_index=True)[1]]
-        delta[first] += np.einsum("bmk,bk->bm", sp["W"][sys_of], x0)
-    j = sys_of[cases]
-    eps = cm[j] * delta
-    blk, ps = q // L, q % L
-    return (
-        cases,
-        blk,
-        _in_block(eps, lam, h, j, ps, L),
-        eps * np.exp(lam[j] * (h * (L - ps))[:, None]),
-    )
-
-
-#: Largest ``|a^-d|`` (``d < L``) for which :func:`_in_block` factors ``a^(l - d)``.
-SHIFT_MAX = 50.0
-
-
-def _in_block(eps, lam, h: float, j, ps, L: int) -> np.ndarray:
-    """``Re(sum_m eps_m a_m^(l - d))`` for ``l = d .. L - 1`` (zero before), each impulse
-    ``eps`` (M, n) of system ``j`` at position ``d = ps`` in its block: (M, L).
-
-    As ``(eps a^-d) . a^l``, ``[Re, Im]`` against the table ``[Re a^l; -Im a^l]``: one GEMM a
-    system (the impulses sorted by it); the direct sum over a gathered table of ``a^(l - d)``
-    where ``|a^-d|`` could exceed ``e^SHIFT_MAX`` (strongly damped modes).
-    """
-    M, n = eps.shape
-    shift = -lam[j] * (h * ps)[:, None]
-    if M == 0 or np.max(shift.real) > SHIFT_MAX:
-        tab = np.zeros((lam.shape[0], n, 2 * L), complex)
-        tab[..., L:] = _powers(lam, h, np.arange(L))  # a^d at L + d, zero for d < 0
-        lagidx = L + np.arange(L)[None, :] - ps[:, None]  # (M, L)
-        return np.einsum("mn,mln->ml", eps, tab[j[:, None], :, lagidx]).real
-    pw = _powers(lam, h, np.arange(L))  # (systems, n, L)
-    tab = np.empty((lam.shape[0], n, 2, L))
-    tab[:, :, 0], tab[:, :, 1] = pw.real, -pw.imag
-    tab = tab.reshape(lam.shape[0], 2 * n, L)
-    order = np.argsort(j, kind="stable")
-    e = (eps * np.exp(shift))[order].view(float)  # (M, 2 n): Re, Im side by side
-    bounds = np.searchsorted(j[order], np.arange(lam.shape[0] + 1))
-    part = np.empty((M, L))
-    for s in np.flatnonzero(bounds[1:] > bounds[:-1]):
-        np.matmul(e[bounds[s] : bounds[s + 1]], tab[s], out=part[bounds[s] : bounds[s + 1]])
-    seg = np.empty((M, L))
-    seg[order] = part
-    seg[np.arange(L)[None, :] < ps[:, None]] = 0.0
-    return seg
-
-
-def _summed_rows(rows: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The distinct ``rows`` (sorted) and the sums of their ``values`` (sorted segment sums)."""
-    order = np.argsort(rows, kind="stable")
-    rows, values = rows[order], values[order]
-    start = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
-    return rows[start], np.add.reduceat(values, start, axis=0)
-
-
-def _add_rows(target: np.ndarray, rows: np.ndarray, values: np.ndarray) -> None:
-    """``target[rows] += values`` with repeated rows summed (sorted segment sums)."""
-    at, sums = _summed_rows(rows, values)
-    target[at] += sums
-
-
 def _live_channels(inputs: Sequence[SampledInput]) -> np.ndarray:
     """The channels that carry anything in some input (the others contribute exact zeros);
     channel 0 when none does."""
@@ -465,7 +351,7 @@ def _live_channels(inputs: Sequence[SampledInput]) -> np.ndarray:
 
 def _block_chunk(plans, inputs, t, x0, L: int) -> np.ndarray:
     """Responses ``(B, N)`` of one chunk of cases by the block method (for their extremes
-    alone, see :func:`_chunk_extremes`)."""
+    alone, see :mod:`sim.block_extremes`)."""
     B, N = len(plans), t.size
     nb = -(-N // L)
     sp = _stack_plans(plans)
@@ -550,26 +436,6 @@ def _constant_blocks(s: SampledInput, cols: np.ndarray, L: int, nb: int) -> np.n
     return ~changes
 
 
-def _affine_blocks(s: SampledInput, cols: np.ndarray, L: int, nb: int) -> np.ndarray:
-    """``(nb,)``: True where block ``b`` of the rows ``cols`` of ``s`` holds no knot: the slope
-    is one value over its intervals, ``u+`` has no jump after its first sample and no knot cuts
-    an interval inside it (exact comparisons), so its samples are ``A + r h u'`` (to the
-    rounding of the grid: the segment's line read at ``t_bL + r h``).  A block with a knot on
-    its last interval is called not affine (the price of one test for all channels)."""
-    N = s.plus.shape[1]
-    changes = np.zeros(nb, bool)
-    for c in cols:
-        j = np.flatnonzero(s.slope[c, 1:] != s.slope[c, :-1]) + 1  # slope j differs from j - 1
-        j = np.concatenate((j, np.flatnonzero(s.plus[c] != s.minus[c])))  # and jumps at j
-        j = j[(j > 0) & (j % L != 0)]
-        changes[(j - 1) // L] = True  # samples j - 1 and j in one block
-    k = s.sub_k  # a knot strictly inside interval k (samples k and k + 1)
-    changes[k[k % L != L - 1] // L] = True
-    if N % L:
-        changes[-1] = True
-    return ~changes
-
-
 def _products_constant(inputs, const, cols, wt, L, B, shared_u, shared_s):
     """:func:`_products` where most blocks hold a constant input (a rail of steps).
 
@@ -635,140 +501,23 @@ def _scan(z: np.ndarray, g: np.ndarray) -> np.ndarray:
     return X
 
 
-def _chunk_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int) -> np.ndarray:
-    """Max and min ``(cases, 2)`` over samples ``start`` .. N - 1 of the responses of the cases
-    ``(plans[sys_of[c]], inputs[inp_of[c]])``: ``plans`` and ``inputs`` distinct, the cases of
-    an input contiguous (``inp_of`` non-decreasing).
-
-    The arithmetic of :func:`_block_chunk`, ordered for a reduction: the carry increments first,
-    block-major (``G[b, c]``: one GEMM an input against the weights of all its systems), then
-    the scan over block-major rows (each step's operands contiguous), then each case's samples
-    formed, by its products, impulses and carry, in one reused ``(nb, L)`` buffer (in cache)
-    and reduced to their max and min at once.  Weights are made once a system, blocks once an
-    input, whatever the number of cases pairing them.
-    """
-    Bs, Bc, N = len(plans), sys_of.size, t.size
-    nb = -(-N // L)
-    sp = _stack_plans(plans)
-    n = sp["lam"].shape[1]
-    cols = _live_channels(inputs)
-    C = cols.size
-    wt, out = _weights(sp, cols, L)  # (Bs, C L, L + 2 n), (Bs, 2 n, L)
-    wsum = wt.reshape(Bs, C, L, -1).sum(axis=2)  # a constant block's weights (_products_constant)
-    # G[b + 1]: the carry increments of block b, case by case (Re, Im side by side); G[0] = 0:
-    # the scan then turns G into the carries in place (G[b] = X_b).
-    G = np.empty((nb + 1, Bc, 2 * n))
-    G[0] = 0.0
-    # Per input: M = [the input's blocks | a case's carries], on the left the values A (nb, C)
-    # of its blocks (mode "constant"), or A and their steps D = h u' (nb, 2 C) ("affine": a
-    # block whose samples lie on one line a channel, u_r = A + r D), or all its samples
-    # (nb, C L); the carries are filled case by case.  The blocks of neither kind (or None)
-    # and their samples.  Per mode and system, the weights on M's columns.
-    ramp = np.arange(L, dtype=float)
-    wramp = np.einsum("r,bcrk->bck", ramp, wt.reshape(Bs, C, L, -1))  # sum_r r wt[(c, r)]
-    lefts = {  # the weights of M's left part, by mode: (block values, carries)
-        "constant": (wsum,),
-        "affine": (wsum, wramp),
-        "samples": (wt,),
-    }
-    forms = []
-    for k, s in enumerate(inputs):
-        mine = np.flatnonzero(inp_of == k)
-        js = sys_of[mine]
-        Gk = G[1:, mine[0] : mine[-1] + 1].reshape(nb, -1)  # a view: (nb, cases 2 n)
-        wg = wt[js, :, L:].transpose(1, 0, 2).reshape(C * L, -1)  # (C L, cases 2 n)
-        mode, blocks = "constant", _constant_blocks(s, cols, L, nb)
-        if np.mean(blocks) < CONSTANT_SHARE:
-            mode, blocks = "affine", _affine_blocks(s, cols, L, nb)
-        if np.mean(blocks) >= CONSTANT_SHARE:
-            nc = np.flatnonzero(~blocks)
-            parts = [s.plus[cols, ::L].T]  # each block's first value
-            if mode == "affine":
-                parts.append(s.slope[cols, ::L].T * float(sp["h"]))  # its step a sample
-            w = len(parts) * C
-            M = np.empty((nb, w + 2 * n))
-            for q, part in enumerate(parts):
-                M[:, q * C : (q + 1) * C] = part
-            lw = np.concatenate([x[js, :, L:] for x in lefts[mode]], axis=1)  # (cases, w, 2 n)
-            np.matmul(M[:, :w], lw.transpose(1, 0, 2).reshape(w, -1), out=Gk)
-            R = _block_rows(s.plus, cols, nc, L)
-            Gk[nc] = R @ wg
-        else:
-            mode, nc, R = "samples", None, None
-            M = np.empty((nb, C * L + 2 * n))
-            _blocks(s.plus, cols, L, M[:, : C * L].reshape(nb, C, L))
-            np.matmul(M[:, : C * L], wg, out=Gk)
-        forms.append((M, nc, R, mode))
-    # [weights of M's left part; carry outputs] of each system, by mode
-    weights = {
-        m: np.concatenate([x[..., :L] for x in lefts[m]] + [out], axis=1)
-        for m in {f[3] for f in forms}
-    }
-    cases, blk, seg, inc = _impulse_terms(t, inputs, sp, sys_of, inp_of, cols, x0, L)
-    g = G.view(complex).reshape(nb + 1, Bc * n)
-    _add_rows(g.reshape((nb + 1) * Bc, n), (blk + 1) * Bc + cases, inc)
-    _scan_in_place(np.exp(sp["lam"][sys_of] * (float(sp["h"]) * L)).reshape(-1), g[:nb])
-    Xf = G[:nb]  # (nb, Bc, 2 n): the carries
-    at, seg = _summed_rows(cases * nb + blk, seg)  # each case's impulse rows, summed, in order
-    bounds = np.searchsorted(at // nb, np.arange(Bc + 1))
-    at %= nb
-    y = np.empty((nb, L))
-    flat = y.reshape(nb * L)[start:N]  # sample j at j
-    pad = np.zeros(nb * L) if np.any(sp["e"]) else None  # the feedthrough of the slopes, E u'
-    ext = np.empty((Bc, 2))
-    for c in range(Bc):
-        j, k = sys_of[c], inp_of[c]
-        M, nc, R, mode = forms[k]
-        w = M.shape[1] - 2 * n
-        M[:, w:] = Xf[:, c]
-        np.matmul(M, weights[mode][j], out=y)  # in-block products + Re(a^i X_b), in one GEMM
-        if nc is not None:  # the other blocks by their samples
-            y[nc] = R @ wt[j, :, :L] + M[nc, w:] @ out[j]
-        lo, hi = bounds[c], bounds[c + 1]
-        y[at[lo:hi]] += seg[lo:hi]
-        if pad is not None:
-            pad[:N] = sp["e"][j] @ inputs[k].slope
-            y += pad.reshape(nb, L)
-        ext[c] = flat.max(), flat.min()
-    return ext
-
-
-def _extremes(plans, inputs, sys_idx, inp_idx, groups, t, x0, L: int, start: int) -> np.ndarray:
-    """:func:`_chunk_extremes` of the cases ``(plans[sys_idx[c]], inputs[inp_idx[c]])``, a
-    group of case indices at a time (each group's cases sorted by input)."""
-    ext = np.empty((sys_idx.size, 2))
-    for idx in groups:
-        idx = idx[np.argsort(inp_idx[idx], kind="stable")]
-        ups, sys_of = np.unique(sys_idx[idx], return_inverse=True)
-        uis, inp_of = np.unique(inp_idx[idx], return_inverse=True)
-        ext[idx] = _chunk_extremes(
-            [plans[i] for i in ups],
-            [inputs[i] for i in uis],
-            sys_of,
-            inp_of,
-            t,
-            None if x0 is None else x0[idx],
-            L,
-            start,
-        )
-    return ext
-
-
-def _scan_in_place(aL: np.ndarray, Z: np.ndarray) -> None:
-    """The carries of :func:`_scan` on block-major rows, in place: ``Z`` (nb, m) holds
-    ``[0, g_0, .., g_nb-2]`` and becomes ``X`` (``X_b+1 = aL X_b + g_b``, ``aL``: (m,)); each
-    step's operands are contiguous rows."""
-    mul, add = np.multiply, np.add
-    for b in range(1, Z.shape[0]):
-        zb = Z[b]
-        add(zb, mul(Z[b - 1], aL), out=zb)
-
-
-def _distinct(objs: list) -> tuple[list, np.ndarray]:
-    """The distinct objects of ``objs`` (by identity, in order) and the index of each in them."""
-    first: dict[int, int] = {}
-    idx = np.array([first.setdefault(id(o), len(first)) for o in objs], dtype=np.int64)
-    return [objs[i] for i in np.unique(idx, return_index=True)[1]], idx
+def _checked(plans, u_list, t, h: float, x0, B: int):
+    """Refuse plans made for another step, inputs of another shape and initial states of
+    another shape than ``(B, n_states)``; ``x0`` as floats (or None)."""
+    for p in plans:
+        if abs(p.h - h) > 1e-12 * h:
+            raise ValueError(f"a plan was made for a step of {p.h} s; t has {h} s")
+    for s in u_list:
+        if s.plus.shape != (plans[0].Gm.shape[1], t.size):
+            raise ValueError(
+                f"an input has shape {s.plus.shape}; expected ({plans[0].Gm.shape[1]}, {t.size})"
+            )
+    if x0 is None:
+        return None
+    x0 = np.asarray(x0, dtype=float)
+    if x0.shape != (B, plans[0].W.shape[1]):
+        raise ValueError(f"x0 must have shape ({B}, {plans[0].W.shape[1]}), got {x0.shape}")
+    return x0
 
 
 def block_responses(
@@ -873,41 +622,11 @@ def block_responses(
         return _with_fallback(sys_list, u_list, B, bad, t, x0, output, reduce, block, chunk)
     made = iter(modal_plans(raw, h, output)) if raw else iter(())
     plans = [s if isinstance(s, ModalPlan) else next(made) for s in sys_list]
-    for p in plans:
-        if abs(p.h - h) > 1e-12 * h:
-            raise ValueError(f"a plan was made for a step of {p.h} s; t has {h} s")
-    for s in u_list:
-        if s.plus.shape != (plans[0].Gm.shape[1], t.size):
-            raise ValueError(
-                f"an input has shape {s.plus.shape}; expected ({plans[0].Gm.shape[1]}, {t.size})"
-            )
-    if x0 is not None:
-        x0 = np.asarray(x0, dtype=float)
-        if x0.shape != (B, plans[0].W.shape[1]):
-            raise ValueError(f"x0 must have shape ({B}, {plans[0].W.shape[1]}), got {x0.shape}")
-    if extremes is not None:
-        if B == 0:
-            return np.zeros((0, 2))
-        # Cases a group: their carries within EXTREMES_BYTES (G and X: 32 bytes a mode and
-        # block), and at most `chunk` inputs (their blocks are kept through the group).
-        n_modes = max(p.n_modes for p in plans)
-        most = max(1, EXTREMES_BYTES // (32 * n_modes * -(-t.size // block)))
-        plans, p_idx = _distinct(plans)
-        u_list, u_idx = _distinct(u_list)
-        if cross:
-            n_s, n_u = p_idx.size, u_idx.size
-            sys_idx, inp_idx = np.tile(p_idx, n_u), np.repeat(u_idx, n_s)
-            step = max(1, most // n_u)  # systems a group, each with every input
-            groups = [
-                (np.arange(n_u)[:, None] * n_s + np.arange(i, min(i + step, n_s))).ravel()
-                for i in range(0, n_s, step)
-            ]
-        else:
-            sys_idx = np.zeros(B, np.int64) if one_s else p_idx
-            inp_idx = np.zeros(B, np.int64) if one_u else u_idx
-            step = most if one_u else min(chunk, most)
-            groups = [np.arange(i, min(i + step, B)) for i in range(0, B, step)]
-        return _extremes(plans, u_list, sys_idx, inp_idx, groups, t, x0, block, start)
+    x0 = _checked(plans, u_list, t, h, x0, B)
+    if extremes is not None:  # the reduction: its own path (sim.block_extremes)
+        from elevib.sim.block_extremes import block_extremes
+
+        return block_extremes(plans, u_list, one_s, one_u, cross, t, x0, block, chunk, start)
     out = []
     for i in range(0, B, chunk):
         j = min(i + chunk, B)

@@ -198,7 +198,7 @@ def test_cross_checked():
 def test_in_block_factored_equals_direct(seed, n_sys, m, L, damping):
     """The impulses' in-block part as (eps a^-d) . a^l, a GEMM a system, against the direct
     sum over a table of a^(l - d) (SHIFT_MAX forced off), to 1e-12 of the largest term."""
-    from elevib.sim import block as blk
+    from elevib.sim import block_impulses as blk
 
     rng = np.random.default_rng(seed)
     lam = -rng.uniform(0.1, damping, (n_sys, 3)) + 1j * rng.uniform(0.0, 500.0, (n_sys, 3))
@@ -253,7 +253,7 @@ def test_constant_blocks_of_a_rail_of_steps_from_its_knots(points, ex, block):
 def test_affine_blocks_lie_on_a_line_and_give_the_full_extremes(c, block, start):
     """A block called affine has its samples on the line A + r h u' (to rounding, 1e-12 of the
     input); the extremes by the affine blocks equal those of the full responses (1e-12)."""
-    from elevib.sim.block import _affine_blocks
+    from elevib.sim.block_extremes import _affine_blocks
 
     sys_, sampled, x0 = _case(*c)
     cols = np.flatnonzero(np.any(sampled.plus != 0.0, axis=1))
