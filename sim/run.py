@@ -375,6 +375,21 @@ def start_state(system: LinearSystem, u0: np.ndarray, settings: Settings) -> np.
     raise ValueError(f"initial_state = {settings.initial_state!r}: needs the whole rail input")
 
 
+def start_states(systems: list[LinearSystem], u0: np.ndarray, settings: Settings) -> np.ndarray:
+    """:func:`start_state` of each system with its rails at ``t = 0`` (``u0``: one row a system
+    or one row for all), ``(len(systems), n_states)``: the products of all systems stacked."""
+    u0 = np.broadcast_to(np.asarray(u0, dtype=float), (len(systems), systems[0].B.shape[1]))
+    if settings.initial_state == "rest":  # [P, P' - G u0] with P = P' = 0, G the top of B
+        n = systems[0].n_states // 2
+        G = np.stack([s.B[:n] for s in systems])
+        return np.concatenate((np.zeros((len(systems), n)), -(G @ u0[..., None])[..., 0]), axis=1)
+    if settings.initial_state == "static":  # A X + B u0 = 0
+        A = np.stack([s.A for s in systems])
+        Bu = np.stack([s.B for s in systems]) @ u0[..., None]
+        return np.linalg.solve(A, -Bu)[..., 0]
+    raise ValueError(f"initial_state = {settings.initial_state!r}: needs the whole rail input")
+
+
 def response(
     params: Parameters,
     excitation: str = "stepped",

@@ -29,7 +29,7 @@ from elevib.sim.run import (
     initial_state,
     metric,
     resolution_check,
-    start_state,
+    start_states,
 )
 from elevib.sim.solver import ENGINES, time_grid
 
@@ -144,7 +144,11 @@ def _metrics(
         for ex in excitations:  # one rail input for every point
             u, s_ = case_inputs(params, ex, distribution, amplitude, settings)
             sampled.append(s_)
-            x0 += [initial_state(sy, u, p, ex, settings) for p, sy in zip(ps, systems, strict=True)]
+            if settings.initial_state == "periodic":
+                pairs = zip(ps, systems, strict=True)
+                x0 += [initial_state(sy, u, p, ex, settings) for p, sy in pairs]
+            else:  # initial_state's start_state, all the systems stacked
+                x0 += list(start_states(systems, np.asarray(u.right)[:, 0], settings))
         m = _block_metrics(systems, sampled, t, np.array(x0), settings, cross=True)
         return m.reshape(len(excitations), len(values))
     return np.stack(
@@ -268,12 +272,9 @@ def _point_inputs(ps, systems, excitation, distribution, amplitude, settings, li
         live_only=live_only,
     )
     rows = np.flatnonzero(distribution_signs(distribution) != 0.0) if live_only else slice(None)
-    x0 = []
-    for s_, u in zip(systems, inputs, strict=True):
-        u0 = np.zeros(4)
-        u0[rows] = u.plus[:, 0]  # the other channels are zero
-        x0.append(start_state(s_, u0, settings))
-    return inputs, np.array(x0), live_only
+    u0 = np.zeros((len(inputs), 4))
+    u0[:, rows] = np.array([u.plus[:, 0] for u in inputs])  # the other channels are zero
+    return inputs, start_states(list(systems), u0, settings), live_only
 
 
 def _block_metrics(systems, inputs, t: np.ndarray, x0: np.ndarray, settings: Settings, cross=False):

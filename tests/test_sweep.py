@@ -145,3 +145,17 @@ def test_amplitude_sweep_equals_its_scaled_responses_exactly(p):
         basis = Basis.build(system, [sampled], t, x0=x0[None, :], engine="lapack")
         want = basis.reduce(np.array(values)[:, None] * 1e-3, lambda y: _metric_rows(y, S))
         np.testing.assert_array_equal(got, want)
+
+
+@pytest.mark.parametrize("initial_state", ["rest", "static"])
+def test_start_states_equal_start_state_each(p, initial_state):
+    """The stacked start states are start_state of each system, bit for bit."""
+    from elevib.sim.run import case_systems, start_state, start_states
+
+    s = S.replace(initial_state=initial_state)
+    systems = case_systems([p.replace(k2=k) for k in (6e4, 9e4, 1.4e5)], s)
+    u0 = np.array([[1e-3, -2e-3, 0.0, 0.0], [0.0, 5e-4, 1e-3, 0.0], [1e-3, 1e-3, 1e-3, 1e-3]])
+    want = np.array([start_state(sy, u, s) for sy, u in zip(systems, u0, strict=True)])
+    np.testing.assert_array_equal(start_states(systems, u0, s), want)
+    with pytest.raises(ValueError, match="needs the whole rail input"):
+        start_states(systems, u0, s.replace(initial_state="periodic"))
