@@ -27,7 +27,8 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from elevib.sim.batch import ModalPlan, _check_grid, modal_plan
-from elevib.sim.solver import SampledInput, _foh_weights, _interior_corrections
+from elevib.sim.block_impulses import _add_rows, _impulse_terms, _powers
+from elevib.sim.solver import SampledInput, _foh_weights
 from elevib.sim.system import LinearSystem
 
 __all__ = [
@@ -66,9 +67,18 @@ __all__ = [
 #
 # A block whose input u_b is constant (A_c on channel c: a rail of steps between its joints)
 # has the product sum_c A_c (sum_r [T^T | Gamma^T][(c, r)]): 2 C (L + 2 n) flops a block
-# instead of a sample (see _products_constant).  The results are consumed case by case: Re(a^i X)
-# is added in place by one dgemm (beta = 1) and, for a sweep's metric, only the max and min of
-# the case are kept (extremes), while its samples are still in cache.
+# instead of a sample (see _products_constant); a block on one line a channel (u_r = A_c + r D_c:
+# a piecewise-linear rail between its knots) has A_c sum_r [..][(c, r)] + D_c sum_r r [..][(c, r)].
+# The responses are consumed case by case: Re(a^i X) is added in place by one dgemm (beta = 1).
+#
+# For a sweep's metric only the max and min of each case are kept (extremes=, sim.block_extremes):
+# the same arithmetic ordered for the reduction.  The carry increments of all the cases of a
+# group first, block-major (G[b, case]: one GEMM an input against the Gamma of all its systems),
+# the scan in place over those rows (contiguous operands a step), then each case's samples, as
+# one product [its blocks' values (and steps) | its carries X_b] @ [summed weights; Re a^i] into a
+# reused buffer in cache, plus the impulses' in-block part ((eps a^-q) . a^i: one GEMM a system),
+# reduced at once.  Weights are made once a system and blocks once an input (cross=True: every
+# system with every input, the four rail models of Fig. 14 against the same 181 cars).
 
 #: Samples per block of :func:`block_responses` (flops grow with it, the scan's Python steps
 #: shrink with it).
@@ -132,17 +142,17 @@ def restrict_plan(plan: ModalPlan, channels: np.ndarray) -> ModalPlan:
     block engine gives the responses of the full inputs whose other rows are zero: they only
     ever add exact zeros.
     """
-    from dataclasses import replace
-
     c = np.asarray(channels)
-    return replace(
-        plan,
+    new = object.__new__(ModalPlan)  # dataclasses.replace without its __init__ (frozen fields)
+    new.__dict__.update(
+        plan.__dict__,
         Gm=np.ascontiguousarray(plan.Gm[:, c]),
         p_minus=np.ascontiguousarray(plan.p_minus[:, c]),
         p_plus=np.ascontiguousarray(plan.p_plus[:, c]),
         d=plan.d[c],
         e=plan.e[c],
     )
+    return new
 
 
 def fill_modal_forms(systems: Sequence[LinearSystem]) -> list[LinearSystem]:
@@ -231,6 +241,8 @@ def _plans_of_group(uniq: list[LinearSystem], h: float, output: str) -> dict[int
     P1 = (c * alpha[..., None] * Gm).real
     P2 = (ac * beta[..., None] * Gm).real
     P3 = (ac * alpha[..., None] * Gm).real
+    p_minus = np.concatenate((P0, P2), axis=1)  # (B, 2 n, n_in): each [b] is contiguous
+    p_plus = np.concatenate((P1, P3), axis=1)
     for b, s in enumerate(uniq):
         made[id(s)] = ModalPlan(
             system=s,
@@ -243,8 +255,8 @@ def _plans_of_group(uniq: list[LinearSystem], h: float, output: str) -> dict[int
             Gm=Gm[b],
             Cm=cm[b],
             W=W[b],
-            p_minus=np.ascontiguousarray(np.vstack((P0[b], P2[b]))),
-            p_plus=np.ascontiguousarray(np.vstack((P1[b], P3[b]))),
+            p_minus=p_minus[b],
+            p_plus=p_plus[b],
             c1=-2.0 * a[b].real,
             c2=np.abs(a[b]) ** 2,
             d=np.array(s.D[rows[b]], dtype=float),
@@ -279,11 +291,6 @@ def _stack_plans(plans: Sequence[ModalPlan]) -> dict[str, np.ndarray]:
         "e": np.stack([p.e for p in plans]),
         "h": np.array(plans[0].h),
     }
-
-
-def _powers(lam: np.ndarray, h: float, k: np.ndarray) -> np.ndarray:
-    """``a^k = exp(lam h k)`` for each case and mode, shape ``lam.shape + k.shape``."""
-    return np.exp(lam[..., None] * (h * k))
 
 
 def _weights(sp: dict, cols: np.ndarray, L: int) -> tuple[np.ndarray, np.ndarray]:
@@ -326,52 +333,9 @@ def _blocks(x: np.ndarray, rows: np.ndarray, L: int, out: np.ndarray) -> None:
         out[full, :, : N - full * L] = x[rows, full * L :]
 
 
-def _impulses(
-    t, s: SampledInput, sp: dict, cases: slice, cols: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
-    """Modal impulses of one input for the systems ``cases`` of ``sp``: sample indices (M,) and
-    ``delta`` (b, M, n) (see above; the initial state is added by the caller).  ``cols``: the
-    channels that are not zero (the others have no jumps)."""
-    lam, gm, al, be = (sp[k][cases] for k in ("lam", "Gm", "alpha", "beta"))
-    qs = [np.zeros(1, np.int64)]
-    ds = [-be[..., None] * (gm @ s.plus[:, :1])]  # (b, n, 1)
-    if s.jumps is not None:  # the builder's candidates: the samples where u+ may differ from u-
-        jq = np.unique(s.jumps[s.jumps > 0])  # u-_0 is never used
-        jq = jq[np.any(s.plus[:, jq] != s.minus[:, jq], axis=0)]
-    else:
-        jumps = np.zeros(s.plus.shape[1], bool)
-        for c in cols:  # exact: u+ - u- is zero exactly where u+ == u- (finite values)
-            jumps |= s.plus[c] != s.minus[c]
-        jumps[0] = False  # u-_0 is never used
-        jq = np.flatnonzero(jumps)
-    if jq.size:
-        qs.append(jq)
-        ds.append(-be[..., None] * (gm @ (s.plus[:, jq] - s.minus[:, jq])))
-    if s.sub_k.size:
-        ck, corr = _interior_corrections(t, s, lam, gm, al, be)
-        qs.append(ck + 1)
-        ds.append(corr)
-    return np.concatenate(qs), np.concatenate(ds, axis=-1).transpose(0, 2, 1)
-
-
-def _add_rows(target: np.ndarray, rows: np.ndarray, values: np.ndarray) -> None:
-    """``target[rows] += values`` with repeated rows summed (sorted segment sums)."""
-    order = np.argsort(rows, kind="stable")
-    rows, values = rows[order], values[order]
-    start = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
-    target[rows[start]] += np.add.reduceat(values, start, axis=0)
-
-
-def _block_chunk(plans, inputs, t, x0, L: int, extremes: int | None = None) -> np.ndarray:
-    """Responses ``(B, N)`` of one chunk of cases by the block method; with ``extremes``, only
-    their max and min from that sample on, ``(B, 2)`` (see :func:`block_responses`)."""
-    B, N = len(plans), t.size
-    nb = -(-N // L)
-    sp = _stack_plans(plans)
-    n = sp["lam"].shape[1]
-    shared_u = len(inputs) == 1 and B > 1
-    shared_s = not shared_u and all(p is plans[0] for p in plans) and B > 1
-    # Channels that carry anything in some case (the others contribute exact zeros).
+def _live_channels(inputs: Sequence[SampledInput]) -> np.ndarray:
+    """The channels that carry anything in some input (the others contribute exact zeros);
+    channel 0 when none does."""
     live = np.zeros(inputs[0].plus.shape[0], bool)
     for s in inputs:
         if s.channels is not None:  # the builder's word: the other rows are zero
@@ -382,15 +346,26 @@ def _block_chunk(plans, inputs, t, x0, L: int, extremes: int | None = None) -> n
         if s.sub_k.size:
             live |= np.any(s.sub_start != 0, axis=1) | np.any(s.sub_end != 0, axis=1)
     cols = np.flatnonzero(live)
-    if cols.size == 0:
-        cols = np.zeros(1, np.int64)
+    return cols if cols.size else np.zeros(1, np.int64)
+
+
+def _block_chunk(plans, inputs, t, x0, L: int) -> np.ndarray:
+    """Responses ``(B, N)`` of one chunk of cases by the block method (for their extremes
+    alone, see :mod:`sim.block_extremes`)."""
+    B, N = len(plans), t.size
+    nb = -(-N // L)
+    sp = _stack_plans(plans)
+    n = sp["lam"].shape[1]
+    shared_u = len(inputs) == 1 and B > 1
+    shared_s = not shared_u and all(p is plans[0] for p in plans) and B > 1
+    cols = _live_channels(inputs)
     one = {k: (v if k == "h" else v[:1]) for k, v in sp.items()}
     wt, out = _weights(one if shared_s else sp, cols, L)
     # The inputs' blocks (one row of C L samples a block), written once where the GEMM reads them.
     C = cols.size
     # Y[i, b]: in-block response of case i in block b, g[i, b]: its carry increment (complex),
     # case-major, so that each case's samples are contiguous rows.
-    const = [_constant_blocks(s.plus, cols, L, nb) for s in inputs]
+    const = [_constant_blocks(s, cols, L, nb) for s in inputs]
     if np.mean(const) >= CONSTANT_SHARE:
         Y, g = _products_constant(inputs, const, cols, wt, L, B, shared_u, shared_s)
     else:
@@ -400,49 +375,24 @@ def _block_chunk(plans, inputs, t, x0, L: int, extremes: int | None = None) -> n
         Y, g = _products(U.reshape(len(inputs), nb, C * L), wt, L, B, shared_u, shared_s)
     g = g.view(complex)  # (B, nb, n)
     # Modal impulses: the initial state, jumps on the grid, cut intervals.
-    lam, cm, h = sp["lam"], sp["Cm"], float(sp["h"])
-    qs, ds = [], []
-    for i, s in enumerate(inputs):
-        q, delta = _impulses(t, s, sp, slice(None) if shared_u else slice(i, i + 1), cols)
-        qs.append(q)
-        ds.append(delta)
-    if shared_u:
-        q = np.tile(qs[0], B)
-        delta = ds[0].reshape(-1, n)
-        cases = np.repeat(np.arange(B), qs[0].size)
-    else:
-        q = np.concatenate(qs)
-        delta = np.concatenate([d[0] for d in ds])
-        cases = np.repeat(np.arange(B), [x.size for x in qs])
-    if x0 is not None:
-        first = np.flatnonzero(q == 0)[np.unique(cases[q == 0], return_index=True)[1]]
-        delta[first] += np.einsum("bmk,bk->bm", sp["W"], x0)
-    eps = cm[cases] * delta
-    blk, ps = q // L, q % L
+    sys_of = np.arange(B)
+    inp_of = np.zeros(B, np.int64) if shared_u else sys_of
+    cases, blk, seg, inc = _impulse_terms(t, inputs, sp, sys_of, inp_of, cols, x0, L)
     rows = cases * nb + blk
-    tab = np.zeros((B, n, 2 * L), complex)
-    tab[..., L:] = _powers(lam, h, np.arange(L))  # a^d at L + d, zero for d < 0
-    lagidx = L + np.arange(L)[None, :] - ps[:, None]  # (M, L)
-    seg = np.einsum("mn,mln->ml", eps, tab[cases[:, None], :, lagidx]).real
     _add_rows(Y.reshape(B * nb, L), rows, seg)
-    _add_rows(g.reshape(B * nb, n), rows, eps * np.exp(lam[cases] * (h * (L - ps))[:, None]))
+    _add_rows(g.reshape(B * nb, n), rows, inc)
+    lam, h = sp["lam"], float(sp["h"])
     X = _scan(lam * (h * L), g)
     # y = Re(a^i X_b) + in-block part, added into Y (B, nb, L) case by case, in place by BLAS
     # (beta = 1, on the transposes: Y[i].T is Fortran-ordered); X.view(float): Re, Im side by
-    # side.  The extremes of a case are taken right after, while its samples are in cache.
+    # side.
     Xf = X.view(float)  # (B, nb, 2 n)
-    ext = None if extremes is None else np.empty((B, 2))
     pad = np.zeros(nb * L) if np.any(sp["e"]) else None  # the feedthrough of the slopes, E u'
     for i in range(B):
         _gemm_add(Y[i], Xf[i], out[0 if shared_s else i])
         if pad is not None:
             pad[:N] = sp["e"][i] @ inputs[0 if shared_u else i].slope
             Y[i] += pad.reshape(nb, L)
-        if ext is not None:
-            yi = Y[i].reshape(nb * L)[extremes:N]  # sample j of case i at j (Y is contiguous)
-            ext[i] = yi.max(), yi.min()
-    if ext is not None:
-        return ext
     return Y.reshape(B, nb * L)[:, :N]
 
 
@@ -458,14 +408,29 @@ def _products(U, wt, L, B, shared_u, shared_s) -> tuple[np.ndarray, np.ndarray]:
     return tuple(np.matmul(U, wt[..., c]) for c in cols)
 
 
-def _constant_blocks(x: np.ndarray, cols: np.ndarray, L: int, nb: int) -> np.ndarray:
-    """``(nb,)``: True where block ``b`` of the rows ``cols`` of ``x`` (n_in, N) is constant on
-    every channel (exact comparisons; a partial last block is zero padded: not constant)."""
+def _constant_blocks(s: SampledInput, cols: np.ndarray, L: int, nb: int) -> np.ndarray:
+    """``(nb,)``: True where block ``b`` of the rows ``cols`` of ``s.plus`` (n_in, N) is constant
+    on every channel (a partial last block is zero padded: not constant).
+
+    Exact comparisons of the samples; or, for an input whose slopes are one zero (an array of
+    zero strides: a rail of steps, :func:`sim.rail_samples.sample_rails_many`) and whose
+    builder lists its jumps, from the samples alone where ``u+`` may change: a knot on the
+    grid (a jump) or strictly inside the interval before (a cut interval), none read from
+    ``plus``.  The second may call a block with a knot of no step non-constant: its product is
+    then taken by its samples (the same numbers up to rounding).
+    """
+    x = s.plus
     N = x.shape[1]
     changes = np.zeros(nb, bool)
-    for c in cols:
-        j = np.flatnonzero(x[c, 1:] != x[c, :-1])  # samples j and j + 1 differ
-        changes[j[j % L != L - 1] // L] = True  # both in block j // L
+    sl = s.slope
+    if s.jumps is not None and sl.size and not any(sl.strides) and sl.flat[0] == 0.0:
+        j = np.concatenate((s.jumps, s.sub_k + 1))  # plus[j] may differ from plus[j - 1]
+        j = j[(j > 0) & (j < N)]
+        changes[(j[j % L != 0] - 1) // L] = True  # samples j - 1 and j in one block
+    else:
+        for c in cols:
+            j = np.flatnonzero(x[c, 1:] != x[c, :-1])  # samples j and j + 1 differ
+            changes[j[j % L != L - 1] // L] = True  # both in block j // L
     if N % L:
         changes[-1] = True
     return ~changes
@@ -505,9 +470,12 @@ def _block_rows(x: np.ndarray, cols: np.ndarray, blocks: np.ndarray, L: int) -> 
     """The rows of :func:`_blocks` for ``blocks`` only: (len(blocks), C L), zero padded."""
     N = x.shape[1]
     idx = blocks[:, None] * L + np.arange(L)  # (m, L)
-    v = x[cols][:, np.minimum(idx, N - 1)]  # (C, m, L)
-    v[:, idx >= N] = 0.0
-    return v.transpose(1, 0, 2).reshape(blocks.size, cols.size * L)
+    v = np.empty((blocks.size, cols.size, L))
+    for c, r in enumerate(cols):  # those samples only
+        np.take(x[r], idx, out=v[:, c], mode="clip")
+    for i in np.flatnonzero(idx[:, -1] >= N):  # the partial last block (zero padded)
+        v[i, :, N - idx[i, 0] :] = 0.0
+    return v.reshape(blocks.size, cols.size * L)
 
 
 def _gemm_add(c: np.ndarray, a: np.ndarray, b: np.ndarray) -> None:
@@ -533,6 +501,25 @@ def _scan(z: np.ndarray, g: np.ndarray) -> np.ndarray:
     return X
 
 
+def _checked(plans, u_list, t, h: float, x0, B: int):
+    """Refuse plans made for another step, inputs of another shape and initial states of
+    another shape than ``(B, n_states)``; ``x0`` as floats (or None)."""
+    for p in plans:
+        if abs(p.h - h) > 1e-12 * h:
+            raise ValueError(f"a plan was made for a step of {p.h} s; t has {h} s")
+    for s in u_list:
+        if s.plus.shape != (plans[0].Gm.shape[1], t.size):
+            raise ValueError(
+                f"an input has shape {s.plus.shape}; expected ({plans[0].Gm.shape[1]}, {t.size})"
+            )
+    if x0 is None:
+        return None
+    x0 = np.asarray(x0, dtype=float)
+    if x0.shape != (B, plans[0].W.shape[1]):
+        raise ValueError(f"x0 must have shape ({B}, {plans[0].W.shape[1]}), got {x0.shape}")
+    return x0
+
+
 def block_responses(
     systems: LinearSystem | ModalPlan | Sequence[LinearSystem | ModalPlan],
     inputs: SampledInput | Sequence[SampledInput],
@@ -543,6 +530,7 @@ def block_responses(
     block: int = BLOCK,
     chunk: int = BLOCK_CHUNK,
     extremes: int | None = None,
+    cross: bool = False,
 ) -> np.ndarray:
     """Exact responses of many cases (systems and/or inputs), the recurrences as GEMMs.
 
@@ -564,11 +552,16 @@ def block_responses(
     reduce : callable, optional
         Applied to each chunk of responses ``(b, N)``; the results are stacked.
     block, chunk : int
-        Samples per block and cases per chunk.
+        Samples per block and cases per chunk (with ``cross``: systems per chunk).
     extremes : int, optional
         Return only the max and min of each response over samples ``extremes .. N - 1``,
         ``(B, 2)``, taken block by block where the responses are formed (no ``(B, N)`` array
         is made; the numbers are those of the full responses).  Not with ``reduce``.
+    cross : bool
+        Every system with every input (sequences of each): ``B = len(inputs) * len(systems)``
+        cases, input-major (case ``k * len(systems) + j`` is system ``j`` with input ``k``;
+        ``x0`` in that order).  With ``extremes``, each system's weights and each input's
+        blocks are made once for all the cases that pair them.
 
     Returns
     -------
@@ -596,7 +589,11 @@ def block_responses(
     sys_list = [systems] if one_s else list(systems)
     u_list = [inputs] if one_u else list(inputs)
     B = max(len(sys_list), len(u_list))
-    if not one_s and not one_u and len(sys_list) != len(u_list):
+    if cross:
+        if one_s or one_u:
+            raise ValueError("cross: give a sequence of systems and a sequence of inputs")
+        B = len(sys_list) * len(u_list)
+    elif not one_s and not one_u and len(sys_list) != len(u_list):
         raise ValueError(f"{len(sys_list)} systems but {len(u_list)} inputs")
     if block < 2:
         raise ValueError(f"block = {block}: must be >= 2")
@@ -611,36 +608,32 @@ def block_responses(
             return np.stack((y[:, start:].max(axis=1), y[:, start:].min(axis=1)), axis=1)
 
     raw = [s for s in sys_list if isinstance(s, LinearSystem)]
+    bad = set()
     if raw:
         fill_modal_forms(raw)
         from elevib.sim.solver import MAX_MODAL_CONDITION
 
         bad = {id(s) for s in raw if not s.modal.condition <= MAX_MODAL_CONDITION}
-        if bad:
-            return _with_fallback(sys_list, u_list, B, bad, t, x0, output, reduce, block, chunk)
+    if cross and (extremes is None or bad or len(u_list) > chunk):  # the pairs spelled out
+        n_s = len(sys_list)
+        sys_list, u_list = sys_list * len(u_list), [u for u in u_list for _ in range(n_s)]
+        raw, cross = [s for s in sys_list if isinstance(s, LinearSystem)], False
+    if bad:
+        return _with_fallback(sys_list, u_list, B, bad, t, x0, output, reduce, block, chunk)
     made = iter(modal_plans(raw, h, output)) if raw else iter(())
     plans = [s if isinstance(s, ModalPlan) else next(made) for s in sys_list]
-    for p in plans:
-        if abs(p.h - h) > 1e-12 * h:
-            raise ValueError(f"a plan was made for a step of {p.h} s; t has {h} s")
-    for s in u_list:
-        if s.plus.shape != (plans[0].Gm.shape[1], t.size):
-            raise ValueError(
-                f"an input has shape {s.plus.shape}; expected ({plans[0].Gm.shape[1]}, {t.size})"
-            )
-    if x0 is not None:
-        x0 = np.asarray(x0, dtype=float)
-        if x0.shape != (B, plans[0].W.shape[1]):
-            raise ValueError(f"x0 must have shape ({B}, {plans[0].W.shape[1]}), got {x0.shape}")
+    x0 = _checked(plans, u_list, t, h, x0, B)
+    if extremes is not None:  # the reduction: its own path (sim.block_extremes)
+        from elevib.sim.block_extremes import block_extremes
+
+        return block_extremes(plans, u_list, one_s, one_u, cross, t, x0, block, chunk, start)
     out = []
     for i in range(0, B, chunk):
         j = min(i + chunk, B)
         ps = plans * (j - i) if one_s else plans[i:j]
         us = u_list if one_u else u_list[i:j]
-        y = _block_chunk(ps, us, t, None if x0 is None else x0[i:j], block, extremes)
-        out.append(y if reduce is None or extremes is not None else np.asarray(reduce(y)))
+        y = _block_chunk(ps, us, t, None if x0 is None else x0[i:j], block)
+        out.append(y if reduce is None else np.asarray(reduce(y)))
     if not out:
-        if extremes is not None:
-            return np.zeros((0, 2))
         return np.zeros((0, t.size)) if reduce is None else np.zeros(0)
     return np.concatenate(out, axis=0)

@@ -142,3 +142,130 @@ def test_constant_blocks_equal_the_full_product(cases, layout, block):
     # relative to the response, floor 1e-15 m/s^2 (the rounding of a response at rest)
     scale = np.max(np.abs(plain), axis=1, keepdims=True) + 1e-3
     assert np.all(np.abs(split - plain) <= 1e-12 * scale)
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    cars=st.lists(case, min_size=1, max_size=3),
+    rails=st.lists(case, min_size=1, max_size=3),
+    block=st.integers(2, 70),
+    chunk=st.integers(1, 4),
+    start=st.integers(0, T.size - 1),
+    constant=st.sampled_from([None, 0.0, 2.0]),
+)
+def test_cross_pairs_every_system_with_every_input(cars, rails, block, chunk, start, constant):
+    """cross=True (extremes: weights once a system, blocks once an input) against the pairs
+    spelled out and run by the full responses (to 1e-12); constant blocks by the default
+    share, forced on and forced off."""
+    from elevib.sim import block as blk
+
+    systems = [_case(*c)[0] for c in cars]
+    made = [_case(*r) for r in rails]
+    inputs = [m[1] for m in made]
+    pairs = [(s_, m) for m in made for s_ in systems]  # input-major, as cross orders them
+    x0 = np.array([m[2] for _, m in pairs])
+    full = block_responses([s_ for s_, _ in pairs], [m[1] for _, m in pairs], T, x0=x0)
+    saved = blk.CONSTANT_SHARE
+    try:
+        blk.CONSTANT_SHARE = saved if constant is None else constant
+        kw = {"x0": x0, "block": block, "chunk": chunk, "cross": True}
+        got = block_responses(systems, inputs, T, extremes=start, **kw)
+        whole = block_responses(systems, inputs, T, **kw)
+    finally:
+        blk.CONSTANT_SHARE = saved
+    scale = np.max(np.abs(full), axis=1, keepdims=True) + 1e-3
+    assert got.shape == (len(pairs), 2)
+    assert np.all(np.abs(got - _row_extremes(full, start)) <= 1e-12 * scale)
+    assert np.all(np.abs(whole - full) <= 1e-12 * scale)
+
+
+def test_cross_checked():
+    sys_, sampled, _ = _case(2.5, 100.0, 3.8, "stepped", "unilateral", "rest")
+    with pytest.raises(ValueError, match="cross: give a sequence"):
+        block_responses(sys_, [sampled], T, cross=True, extremes=0)
+    with pytest.raises(ValueError, match=r"x0 must have shape \(4, "):
+        block_responses([sys_, sys_], [sampled, sampled], T, x0=np.zeros((2, 12)), cross=True)
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    seed=st.integers(0, 2**32 - 1),
+    n_sys=st.integers(1, 4),
+    m=st.integers(0, 12),
+    L=st.integers(2, 40),
+    damping=st.floats(0.1, 400.0),
+)
+def test_in_block_factored_equals_direct(seed, n_sys, m, L, damping):
+    """The impulses' in-block part as (eps a^-d) . a^l, a GEMM a system, against the direct
+    sum over a table of a^(l - d) (SHIFT_MAX forced off), to 1e-12 of the largest term."""
+    from elevib.sim import block_impulses as blk
+
+    rng = np.random.default_rng(seed)
+    lam = -rng.uniform(0.1, damping, (n_sys, 3)) + 1j * rng.uniform(0.0, 500.0, (n_sys, 3))
+    eps = rng.normal(size=(m, 3)) + 1j * rng.normal(size=(m, 3))
+    j, ps, h = rng.integers(0, n_sys, m), rng.integers(0, L, m), 1e-3
+    got = blk._in_block(eps, lam, h, j, ps, L)
+    saved = blk.SHIFT_MAX
+    try:
+        blk.SHIFT_MAX = -1.0  # the direct sum always
+        want = blk._in_block(eps, lam, h, j, ps, L)
+    finally:
+        blk.SHIFT_MAX = saved
+    assert got.shape == want.shape == (m, L)
+    assert np.all(got[np.arange(L)[None, :] < ps[:, None]] == 0.0)  # exact: set to zero
+    scale = np.abs(eps).sum(axis=1, keepdims=True) + 1e-300
+    assert np.all(np.abs(got - want) <= 1e-12 * scale)
+
+
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    points=st.lists(st.tuples(st.floats(1.5, 6.0), st.floats(2.8, 5.0)), min_size=1, max_size=4),
+    ex=st.sampled_from(["stepped", "pulsed"]),
+    block=st.integers(2, 70),
+)
+def test_constant_blocks_of_a_rail_of_steps_from_its_knots(points, ex, block):
+    """A rail of steps (zero-stride slopes, jumps listed) has its constant blocks found from
+    its jumps and cut intervals: never a block the samples' comparison finds non-constant
+    (the engine's exactness), and here, where every knot is a step, the very same blocks."""
+    from dataclasses import replace
+
+    from elevib.sim.block import _constant_blocks
+    from elevib.sim.excitation import channel_offsets, distribution_signs, make_profile
+    from elevib.sim.rail_samples import sample_rails_many
+
+    ps = [P.replace(v0=v0).with_spacing(L) for v0, L in points]
+    prof = make_profile(ex, 1e-3, P.delta_l, S.period)
+    offsets = np.array([channel_offsets(p, S.lead) for p in ps])
+    signs = distribution_signs("unilateral")
+    nb = -(-T.size // block)
+    cols = np.arange(2)
+    v0 = np.array([p.v0 for p in ps])
+    for u in sample_rails_many(prof, offsets, v0, signs, S.duration, T, live_only=True):
+        assert not any(u.slope.strides)  # the knowledge the fast path takes
+        by_samples = _constant_blocks(replace(u, slope=np.zeros_like(u.slope)), cols, block, nb)
+        fast = _constant_blocks(u, cols, block, nb)
+        assert not np.any(fast & ~by_samples)
+        np.testing.assert_array_equal(fast, by_samples)
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(c=case, block=st.integers(2, 70), start=st.integers(0, T.size - 1))
+def test_affine_blocks_lie_on_a_line_and_give_the_full_extremes(c, block, start):
+    """A block called affine has its samples on the line A + r h u' (to rounding, 1e-12 of the
+    input); the extremes by the affine blocks equal those of the full responses (1e-12)."""
+    from elevib.sim.block_extremes import _affine_blocks
+
+    sys_, sampled, x0 = _case(*c)
+    cols = np.flatnonzero(np.any(sampled.plus != 0.0, axis=1))
+    nb = -(-T.size // block)
+    aff = _affine_blocks(sampled, cols, block, nb)
+    h = float(T[1] - T[0])
+    scale = np.max(np.abs(sampled.plus)) + 1e-300
+    for b in np.flatnonzero(aff):
+        u = sampled.plus[cols, b * block : (b + 1) * block]
+        line = u[:, :1] + np.arange(block) * h * sampled.slope[cols, b * block : b * block + 1]
+        assert np.all(np.abs(u - line) <= 1e-12 * scale)
+    full = block_responses([sys_], [sampled], T, x0=x0[None], block=block)
+    got = block_responses([sys_], [sampled], T, x0=x0[None], block=block, extremes=start)
+    ref = _row_extremes(full, start)
+    assert np.all(np.abs(got - ref) <= 1e-12 * (np.max(np.abs(full)) + 1e-3))

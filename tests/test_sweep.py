@@ -104,3 +104,58 @@ def test_variants_refuse_what_parameters_refuse(p, variable, value):
         apply_variable(p, variable, value)
     with pytest.raises(ParameterError, match=str(ref.value).split(":")[0]):
         _variants(p, variable, [1.0 if variable == "load" else 1e5, value])
+
+
+@pytest.mark.parametrize(
+    ("variable", "values"),
+    [("k2", [60.0, 95.0, 150.0]), ("load", [0.0, 900.0]), ("velocity", [3.0, 4.5])],
+)
+@pytest.mark.parametrize("initial_state", ["static", "periodic"])
+def test_sweep_arrays_equal_one_sweep_a_model(p, variable, values, initial_state):
+    """Several rail models over the same values (k2 and load: one cross call of the block
+    engine) give each model's sweep_array (to 1e-12)."""
+    from elevib.sim.run import EXCITATIONS
+    from elevib.sim.sweep import sweep_arrays
+
+    s = S.replace(initial_state=initial_state)
+    got = sweep_arrays(variable, values, EXCITATIONS, params=p, settings=s)
+    assert got.shape == (len(EXCITATIONS), len(values))
+    for ex, row in zip(EXCITATIONS, got, strict=True):
+        want = sweep_array(variable, values, excitation=ex, params=p, settings=s)
+        np.testing.assert_allclose(row, want, rtol=1e-12, atol=0.0)
+    with pytest.raises(ValueError, match="excitation = 'wavy'"):
+        sweep_arrays(variable, values, ["stepped", "wavy"], params=p, settings=s)
+
+
+def test_amplitude_sweep_equals_its_scaled_responses_exactly(p):
+    """The literal metric of an amplitude sweep from the unit response's max and min (rounding
+    is monotone) is the peak-to-peak of each scaled response, bit for bit."""
+    from elevib.sim.batch import Basis
+    from elevib.sim.run import case_inputs, case_system, initial_state
+    from elevib.sim.solver import time_grid
+    from elevib.sim.sweep import _metric_rows
+
+    values = [0.3, 1.0, 2.7, 3.5]
+    for ex in ("sinusoidal", "stepped"):
+        got = sweep_array("amplitude", values, excitation=ex, params=p, settings=S)
+        system = case_system(p, S)
+        u, sampled = case_inputs(p, ex, "unilateral", 1.0, S)
+        x0 = initial_state(system, u, p, ex, S)
+        t = time_grid(S.duration, S.fs)
+        basis = Basis.build(system, [sampled], t, x0=x0[None, :], engine="lapack")
+        want = basis.reduce(np.array(values)[:, None] * 1e-3, lambda y: _metric_rows(y, S))
+        np.testing.assert_array_equal(got, want)
+
+
+@pytest.mark.parametrize("initial_state", ["rest", "static"])
+def test_start_states_equal_start_state_each(p, initial_state):
+    """The stacked start states are start_state of each system, bit for bit."""
+    from elevib.sim.run import case_systems, start_state, start_states
+
+    s = S.replace(initial_state=initial_state)
+    systems = case_systems([p.replace(k2=k) for k in (6e4, 9e4, 1.4e5)], s)
+    u0 = np.array([[1e-3, -2e-3, 0.0, 0.0], [0.0, 5e-4, 1e-3, 0.0], [1e-3, 1e-3, 1e-3, 1e-3]])
+    want = np.array([start_state(sy, u, s) for sy, u in zip(systems, u0, strict=True)])
+    np.testing.assert_array_equal(start_states(systems, u0, s), want)
+    with pytest.raises(ValueError, match="needs the whole rail input"):
+        start_states(systems, u0, s.replace(initial_state="periodic"))
