@@ -603,6 +603,8 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from elevib.reports.process import run_step
+
+    run_step(main)
 
 __all__ = ["TARGETS", "run_target"]

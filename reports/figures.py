@@ -27,10 +27,8 @@ matplotlib.
 from __future__ import annotations
 
 import argparse
-import contextlib
-import gc
 import sys
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from matplotlib.figure import Figure
@@ -56,6 +54,7 @@ from elevib.reports.figures_modes import (
 from elevib.reports.figures_paper import plot_fig6, plot_fig8, plot_fig9
 from elevib.reports.figures_sweeps import plot_fig10, plot_fig11, plot_fig12, plot_fig13, plot_fig14
 from elevib.reports.parallel import make_jobs, run_all
+from elevib.reports.process import no_garbage_collection, run_step
 
 #: Figure name -> plot function.
 FIGURES: dict[str, Callable[[Path], Figure]] = {
@@ -96,27 +95,6 @@ def _draw(job: tuple[str, Path, Path]) -> list[Path]:
             f"{name}: missing data file {exc.filename} (run reports.compute first)"
         ) from None
     return write_figure(fig, out / name)
-
-
-@contextlib.contextmanager
-def _no_garbage_collection() -> Iterator[None]:
-    """No cyclic garbage collection while the figures are drawn (and in the workers forked
-    meanwhile); the objects that exist before (matplotlib's modules, ~1 M) are frozen out of it.
-
-    Drawing a figure makes and drops ~10^5 artists, transforms and paths: Python's collector
-    runs ~450 times over the 16 figures and takes 0.3-0.4 s of them (0.06-0.09 s of it in the
-    imports, before this), to free cycles that die with the process a few seconds later anyway;
-    the process's peak memory grows from ~120 MB to ~170 MB.  Everything is restored on leaving.
-    """
-    was_enabled = gc.isenabled()
-    gc.freeze()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if was_enabled:
-            gc.enable()
-        gc.unfreeze()
 
 
 def _data_folder(path: Path) -> Path:
@@ -162,7 +140,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     # Longest first when they are spread over several processes; printed in the order asked.
     order = sorted(names, key=lambda n: SLOW_FIRST.index(n) if n in SLOW_FIRST else len(SLOW_FIRST))
     try:
-        with _no_garbage_collection():
+        with no_garbage_collection():
             files = run_all(_draw, [(n, data, out) for n in order], jobs)
     except MissingDataError as exc:
         print(exc, file=sys.stderr)
@@ -175,13 +153,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    # A process that ends when the figures are written: no garbage collection at all, and what
-    # is left frozen out of the interpreter's last collection at exit (which would walk the
-    # ~10^6 objects the figures left behind, 0.15-0.2 s, to free memory the exit frees anyway).
-    gc.disable()
-    status = main()
-    gc.freeze()
-    sys.exit(status)
+    run_step(main)
 
 __all__ = [
     "DISTRIBUTION_COLORS",

@@ -44,7 +44,6 @@ import argparse
 import hashlib
 import math
 import re
-import sys
 from collections.abc import Iterable
 from importlib import resources
 from pathlib import Path
@@ -442,4 +441,6 @@ __all__ = [
 ]
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from elevib.reports.process import run_step
+
+    run_step(main)

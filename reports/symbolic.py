@@ -17,7 +17,6 @@ was derived before them in the same process (``tests/test_symbolic.py`` checks i
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
 from elevib.reports.io import write_json
@@ -53,4 +52,6 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from elevib.reports.process import run_step
+
+    run_step(main)

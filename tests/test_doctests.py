@@ -41,6 +41,7 @@ MODULES = (
     "elevib.reports.vocabulary",
     "elevib.reports.headline",
     "elevib.reports.rail_key",
+    "elevib.reports.process",
 )
 
 

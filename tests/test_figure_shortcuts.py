@@ -233,7 +233,7 @@ def test_no_garbage_collection_while_drawing_and_state_restored(enabled):
     was = gc.isenabled()
     try:
         (gc.enable if enabled else gc.disable)()
-        with fg._no_garbage_collection():
+        with fg.no_garbage_collection():
             assert not gc.isenabled() and gc.get_freeze_count() > 0
         assert gc.isenabled() is enabled and gc.get_freeze_count() == 0
     finally:
