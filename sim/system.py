@@ -53,8 +53,7 @@ def modal_form(A: np.ndarray) -> ModalForm:
     -------
     ModalForm
     """
-    lam, V = np.linalg.eig(A)
-    return _reduce_pairs(lam, V, float(np.linalg.cond(V)), np.linalg.inv(V))
+    return modal_forms(np.asarray(A)[None])[0]
 
 
 def modal_forms(As: np.ndarray) -> list[ModalForm]:
@@ -62,24 +61,38 @@ def modal_forms(As: np.ndarray) -> list[ModalForm]:
 
     ``numpy.linalg`` runs the same routine on every matrix of a stack, so each form is the one
     :func:`modal_form` gives for that matrix alone.
+
+    The condition number is ``||V||_F ||V^-1||_F``, from the inverse the form needs anyway: an
+    upper bound of the 2-norm condition number (``||X||_2 <= ||X||_F``), at most ``n`` times it,
+    so the solver's fall-back threshold (``MAX_MODAL_CONDITION``) is met only by forms whose
+    2-norm condition meets it too.  (An SVD per matrix would cost as much as the inverse and a
+    third of the eigen-decomposition.)
     """
     lam, V = np.linalg.eig(As)
-    cond = np.linalg.cond(V)
     Vinv = np.linalg.inv(V)
-    return [_reduce_pairs(lam[i], V[i], float(cond[i]), Vinv[i]) for i in range(len(lam))]
-
-
-def _reduce_pairs(lam: np.ndarray, V: np.ndarray, cond: float, Vinv: np.ndarray) -> ModalForm:
-    """One representative of each conjugate pair of an eigen-decomposition (see modal_form)."""
+    cond = np.linalg.norm(V, axis=(1, 2)) * np.linalg.norm(Vinv, axis=(1, 2))
+    # One representative of each conjugate pair, every matrix at once.
     scale = np.maximum(np.abs(lam), 1e-300)
     is_real = np.abs(lam.imag) <= 1e-12 * scale
     keep = is_real | (lam.imag > 0)
-    n_pairs = int(np.count_nonzero((lam.imag > 0) & ~is_real))
-    if 2 * n_pairs + int(np.count_nonzero(is_real)) != len(lam):
-        cond = np.inf  # unpaired complex eigenvalues: do not trust the reduction
-    weight = np.where(is_real[keep], 1.0, 2.0)
-    lam_k = np.where(is_real[keep], lam[keep].real + 0j, lam[keep])
-    return ModalForm(lam=lam_k, weight=weight, V=V[:, keep], W=Vinv[keep, :], condition=cond)
+    n_pairs = np.count_nonzero((lam.imag > 0) & ~is_real, axis=1)
+    paired = 2 * n_pairs + np.count_nonzero(is_real, axis=1) == lam.shape[1]
+    cond = np.where(paired, cond, np.inf)  # unpaired complex eigenvalues: do not trust it
+    weight = np.where(is_real, 1.0, 2.0)
+    lam_r = np.where(is_real, lam.real + 0j, lam)
+    out = []
+    for i in range(lam.shape[0]):
+        k = keep[i]
+        out.append(
+            ModalForm(
+                lam=lam_r[i, k],
+                weight=weight[i, k],
+                V=V[i][:, k],
+                W=Vinv[i, k, :],
+                condition=float(cond[i]),
+            )
+        )
+    return out
 
 
 @dataclass(frozen=True)
