@@ -340,6 +340,32 @@ class Parameters:
             )
         return dataclasses.replace(self, **changes)
 
+    def replace_checking_changes(self, **changes: float) -> Parameters:
+        """:meth:`replace` that checks only what changes: the changed fields and the relations
+        between fields (the other fields were checked when this instance was made).
+
+        The same result and the same errors as :meth:`replace`, without checking every field of
+        every variant: what a sweep of thousands of points over one or two fields needs.
+
+        Examples
+        --------
+        >>> p = load_parameters()
+        >>> p.replace_checking_changes(k2=90e3) == p.replace(k2=90e3)
+        True
+        """
+        unknown = sorted(set(changes) - set(_BY_FIELD))
+        if unknown:
+            return self.replace(**changes)  # raises, naming them
+        where = "Parameters"
+        values = dict(self.__dict__)
+        for name, value in changes.items():
+            spec = _BY_FIELD[name]
+            values[name] = _check_number(spec, value, spec.si_unit, f"{where}.{name}")
+        _check_relations(values, lambda s: s.si_unit, lambda s: f"{where}.{s.field}")
+        new = object.__new__(Parameters)  # frozen: the checked values set as __post_init__ does
+        new.__dict__.update(values)
+        return new
+
     def with_load(self, load_kg: float) -> Parameters:
         """Return the parameters with an actual passenger load of ``load_kg`` [kg] (Sec. 3.4).
 

@@ -16,7 +16,7 @@ import numpy as np
 from elevib.sim.batch import Basis, _check_grid
 from elevib.sim.block import block_responses, fill_modal_forms, modal_plans, restrict_plan
 from elevib.sim.excitation import channel_offsets, distribution_signs, make_profile
-from elevib.sim.params import _BY_FIELD, Parameters, _check_number, _check_relations
+from elevib.sim.params import Parameters
 from elevib.sim.rail_samples import sample_rails_many
 from elevib.sim.run import (
     ResolutionWarning,
@@ -304,23 +304,14 @@ def _variants(params: Parameters, variable: str, values_si: list[float]) -> list
     """:func:`apply_variable` of every value, checking per value only what changes.
 
     The fields a value changes are those that :meth:`Parameters.replace` receives from
-    :func:`apply_variable` (run on a stand-in that records them); only they and the relations
-    between fields are checked, as :meth:`Parameters.__post_init__` checks them, and the other
-    fields are copied from ``params`` (validated once, when it was made).
+    :func:`apply_variable` (run on a stand-in that records them); they go to
+    :meth:`Parameters.replace_checking_changes`, which checks them and the relations between
+    fields, and copies the others from ``params`` (validated once, when it was made).
     """
-    out = []
-    for v in values_si:
-        changes = apply_variable(_Recorder(params), variable, v)
-        values = dict(params.__dict__)
-        for name, value in changes.items():
-            values[name] = _check_number(
-                _BY_FIELD[name], value, _BY_FIELD[name].si_unit, f"Parameters.{name}"
-            )
-        _check_relations(values, lambda s: s.si_unit, lambda s: f"Parameters.{s.field}")
-        new = object.__new__(Parameters)
-        new.__dict__.update(values)
-        out.append(new)
-    return out
+    return [
+        params.replace_checking_changes(**apply_variable(_Recorder(params), variable, v))
+        for v in values_si
+    ]
 
 
 class _Recorder:
@@ -334,10 +325,7 @@ class _Recorder:
         return getattr(self._params, name)  # fields and derived quantities alike
 
     def replace(self, **changes: float) -> dict[str, float]:
-        unknown = set(changes) - set(_BY_FIELD)
-        if unknown:
-            return self._params.replace(**changes)  # raises, naming them
-        return changes
+        return changes  # checked by Parameters.replace_checking_changes
 
     with_load = Parameters.with_load
     with_spacing = Parameters.with_spacing

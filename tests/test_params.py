@@ -11,6 +11,8 @@ from importlib import resources
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from elevib.sim import _kernels
 from elevib.sim.params import SPECS, ParameterError, Parameters, load_parameters
@@ -255,3 +257,25 @@ def test_table1_toml_agrees_with_the_transcription():
     assert set(TABLE1) <= set(toml), set(TABLE1) - set(toml)
     for key, q in TABLE1.items():
         assert toml[key] == pytest.approx(q.value, rel=1e-12), key
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    field=st.sampled_from(["k2", "c2", "k1", "m0", "l1", "r1", "v0"]),
+    factor=st.floats(0.0, 3.0),
+)
+def test_replace_checking_changes_is_replace(field, factor):
+    """The sweeps' fast copy gives what replace gives: the same instance, or the same error."""
+    p = load_parameters()
+    value = getattr(p, field) * factor
+    try:
+        want = p.replace(**{field: value})
+    except ParameterError as e:
+        with pytest.raises(ParameterError) as got:
+            p.replace_checking_changes(**{field: value})
+        assert str(got.value) == str(e)
+        return
+    got = p.replace_checking_changes(**{field: value})
+    assert got == want and got.__dict__ == want.__dict__
+    with pytest.raises(ParameterError, match="unknown field"):
+        p.replace_checking_changes(nonsense=1.0)
