@@ -80,6 +80,7 @@ FIGS       := $(FIG_NAMES:%=$(OUT)/figures/%.png)
 AUDIT      := build/tables/audit_equations.csv build/tables/audit_claims.csv
 # The plotting code: the registry (reports/figures.py), one module per subject, the style.
 FIG_CODE   := $(wildcard reports/figure*.py) reports/drawings.py reports/parallel.py reports/io.py \
+              reports/process.py \
               $(SIM)
 
 # The data files the figures are drawn from.
@@ -157,7 +158,8 @@ DERIVED  := ELEVIB_DERIVATION_CACHE=build/cache/derivation
 .PRECIOUS: $(SYMBOLIC)
 $(SYMBOLIC) &: $(DERIVATION) reports/symbolic.py reports/audit_tables.py reports/model_export.py \
                reports/derivation_doc.py reports/derivation_print.py reports/mathml.py \
-               reports/unicode_math.py reports/io.py $(SIM) | $(STAMP)
+               reports/unicode_math.py reports/vocabulary.py reports/io.py reports/process.py \
+               $(SIM) | $(STAMP)
 	$(DERIVED) $(PY) -m elevib.reports.symbolic --tables build/tables --model build/model.json \
 	  --derivation build/derivation.json
 
@@ -184,7 +186,8 @@ $(PARAMS_STAMP):
 # make -jN on up to N at a time (reports/parallel.py).  Each file depends on the sources of all
 # of them (a change to one recomputes all: more work, never a stale file).
 DATA_CODE  := $(SIM) $(wildcard reports/compute*.py) reports/printed_model.py \
-              reports/instrument_results.py reports/parallel.py reports/io.py $(DERIVATION)
+              reports/instrument_results.py reports/parallel.py reports/io.py reports/process.py \
+              $(DERIVATION)
 
 # A grouped target's files are all deleted when its recipe fails (make 4.3 deletes even those
 # it did not touch, despite .DELETE_ON_ERROR's "if it has changed"); every file is written
@@ -215,8 +218,8 @@ $(OUT)/data/derivation.json: $(SYMBOLIC)
 	  mv -f -- '$(subst ','\'',$@).tmp' '$(subst ','\'',$@)'
 
 $(OUT)/results.json: $(DATA) $(OUT)/data/derivation.json $(AUDIT) reports/results.py \
-                     reports/instrument_results.py \
-                     reports/contact_results.py \
+                     reports/instrument_results.py reports/contact_results.py \
+                     reports/headline.py reports/vocabulary.py reports/io.py reports/process.py \
                      $(PARAMS_STAMP) | $(STAMP)
 	$(PY) -m elevib.reports.results --out $(OUT) $(PARAMS_ARG) --audit build/tables
 
@@ -229,7 +232,9 @@ $(FIGS) $(FIGS:.png=.svg) &: $(FIG_DATA) $(OUT)/data/derivation.json $(FIG_CODE)
 # checksum and the environment's options: the text is the same with or without them).
 # The text reads results.json only (the figures are files it names, not inputs it reads), so
 # under make -jN it is rendered while the figures are drawn; `report` asks for both.
-$(OUT)/report.md $(OUT)/report.html &: $(OUT)/results.json $(TEMPLATES) reports/render.py | $(STAMP)
+$(OUT)/report.md $(OUT)/report.html &: $(OUT)/results.json $(TEMPLATES) reports/render.py \
+                                      reports/mathml.py reports/unicode_math.py reports/io.py \
+                                      reports/process.py derivation/verdicts.py | $(STAMP)
 	$(PY) -m elevib.reports.render --results $(OUT)/results.json --out $(OUT) --cache build/cache/jinja
 
 # ---- design studies of the car: a page of its own next to the report -------------------------

@@ -196,10 +196,8 @@ def linearize(eqs: tuple[sp.Expr, ...], model: Model | None = None) -> LinearMod
     inputs of ``model`` (default: the 6-DOF model).
     """
     E = sp.Matrix(eqs)
-    if model is None:
-        at0, (q_, qd_, qdd_, u_, ud_) = equilibrium(), (q, qd, qdd, u, ud)
-    else:
-        at0, (q_, qd_, qdd_, u_, ud_) = model.equilibrium(), model.symbols()
+    q_, qd_, qdd_, u_, ud_ = _plain_symbols_of(model)
+    at0 = equilibrium() if model is None else model.equilibrium()
 
     def jac(v: sp.Matrix) -> sp.Matrix:
         # xreplace: every symbol of at0 is replaced by 0 and the entries re-evaluate (sin(0) = 0,

@@ -17,11 +17,15 @@ True
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from elevib.derivation import verdicts
 from elevib.reports import vocabulary
+
+if TYPE_CHECKING:
+    from elevib.sim.params import Parameters
 
 MODELS = vocabulary.MODELS
 VERDICTS = tuple(verdicts.VERDICTS)
@@ -109,7 +113,7 @@ def _fem(cl, v, r, params):
     ]
 
 
-def rail_deflections_at(p, force: float) -> dict[str, float]:
+def rail_deflections_at(p: Parameters, force: float) -> dict[str, float]:
     """Eq. (15) at a given contact force [N] (to redo the paper's own 500 N case) [mm]."""
     from elevib.sim.contact import rail_deflection
 

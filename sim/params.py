@@ -169,10 +169,6 @@ def _is_number(value: Any) -> bool:
     return isinstance(value, numbers.Real) and not isinstance(value, bool)
 
 
-def _with_unit(value: float, unit: str) -> str:
-    return f"{value:g} {unit}" if unit else f"{value:g}"
-
-
 def _check_number(spec: Spec, value: Any, unit: str, where: str) -> float:
     """Return ``value`` as a float or raise a one-line :class:`ParameterError`.
 

@@ -38,6 +38,19 @@ case = st.tuples(
 )
 
 
+def _laid_out(cases, layout):
+    """Systems, inputs and start states of ``cases``: one each, or one input (``shared_input``)
+    or one system (``shared_system``) for all."""
+    made = [_case(*c) for c in cases]
+    systems = [m[0] for m in made]
+    inputs = [m[1] for m in made]
+    if layout == "shared_input":
+        inputs = inputs[0]
+    elif layout == "shared_system":
+        systems = systems[0]
+    return systems, inputs, np.array([m[2] for m in made])
+
+
 @settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(
     cases=st.lists(case, min_size=1, max_size=4),
@@ -48,14 +61,7 @@ case = st.tuples(
 )
 def test_extremes_equal_those_of_full_responses(cases, layout, block, chunk, start):
     """Any start sample (in the first, a middle or the last block, or a block's edge)."""
-    made = [_case(*c) for c in cases]
-    systems = [m[0] for m in made]
-    inputs = [m[1] for m in made]
-    if layout == "shared_input":
-        inputs = inputs[0]
-    elif layout == "shared_system":
-        systems = systems[0]
-    x0 = np.array([m[2] for m in made])
+    systems, inputs, x0 = _laid_out(cases, layout)
     kw = {"x0": x0, "block": block, "chunk": chunk}
     full = block_responses(systems, inputs, T, **kw)
     got = block_responses(systems, inputs, T, extremes=start, **kw)
@@ -123,14 +129,8 @@ def test_constant_blocks_equal_the_full_product(cases, layout, block):
     any share of such blocks) against the plain GEMM (forced off)."""
     from elevib.sim import block as blk
 
-    made = [_case(*c) for c in cases]
-    systems = [m[0] for m in made]
-    inputs = [m[1] for m in made]
-    if layout == "shared_input":
-        inputs = inputs[0]
-    elif layout == "shared_system":
-        systems = systems[0]
-    kw = {"x0": np.array([m[2] for m in made]), "block": block}
+    systems, inputs, x0 = _laid_out(cases, layout)
+    kw = {"x0": x0, "block": block}
     saved = blk.CONSTANT_SHARE
     try:
         blk.CONSTANT_SHARE = 2.0  # never
