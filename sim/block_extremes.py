@@ -16,39 +16,69 @@ from elevib.sim.block import (
     _weights,
 )
 from elevib.sim.block_impulses import _add_rows, _impulse_terms, _summed_rows
+from elevib.sim.block_steps import step_changes, step_extremes
 from elevib.sim.solver import SampledInput
 
 #: Bytes of the carries (increments and scan) of the cases whose extremes are computed together
 #: (:func:`_chunk_extremes`; fewer groups: fewer Python steps of the scan).
 EXTREMES_BYTES = 32 << 20
+#: Cases of rails of steps computed together by :func:`sim.block_steps.step_extremes`.
+STEP_CASES = 1024
+#: Samples a block of :func:`sim.block_steps.step_extremes` (its work a block does not grow with
+#: the block: fewer, longer blocks; its impulses' in-block rows grow with it).
+STEP_BLOCK = 64
 
 
 def block_extremes(plans, u_list, one_s, one_u, cross, t, x0, block, chunk, start) -> np.ndarray:
     """The extremes ``(B, 2)`` of :func:`sim.block.block_responses`, from its plans and inputs
-    (one of each, or one a case; ``cross``: every plan with every input, input-major)."""
+    (one of each, or one a case; ``cross``: every plan with every input, input-major).
+
+    The cases whose input is a rail of steps go to :func:`sim.block_steps.step_extremes` (as
+    events: no products of the input's blocks), the others to :func:`_chunk_extremes`.
+    """
     B = (len(plans) * len(u_list)) if cross else max(len(plans), len(u_list))
     if B == 0:
         return np.zeros((0, 2))
-    # Cases a group: their carries within EXTREMES_BYTES (G and X: 32 bytes a mode and
-    # block), and at most `chunk` inputs (their blocks are kept through the group).
-    n_modes = max(p.n_modes for p in plans)
-    most = max(1, EXTREMES_BYTES // (32 * n_modes * -(-t.size // block)))
     plans, p_idx = _distinct(plans)
     u_list, u_idx = _distinct(u_list)
     if cross:
         n_s, n_u = p_idx.size, u_idx.size
         sys_idx, inp_idx = np.tile(p_idx, n_u), np.repeat(u_idx, n_s)
-        step = max(1, most // n_u)  # systems a group, each with every input
+    else:
+        sys_idx = np.zeros(B, np.int64) if one_s else p_idx
+        inp_idx = np.zeros(B, np.int64) if one_u else u_idx
+    cols = _live_channels(u_list)
+    changes = [step_changes(u, cols) for u in u_list]
+    ext = np.empty((B, 2))
+    done = np.zeros(B, bool)
+    steps = np.flatnonzero(np.array([c is not None for c in changes])[inp_idx])
+    for i in range(0, steps.size, STEP_CASES):
+        idx = steps[i : i + STEP_CASES]
+        got = _extremes(plans, u_list, sys_idx, inp_idx, [idx], t, x0, STEP_BLOCK, start, changes)
+        if got is not None:
+            ext[idx], done[idx] = got, True
+    rest = np.flatnonzero(~done)
+    if rest.size == 0:
+        return ext
+    # Cases a group: their carries within EXTREMES_BYTES (G and X: 32 bytes a mode and
+    # block), and at most `chunk` inputs (their blocks are kept through the group).
+    n_modes = max(p.n_modes for p in plans)
+    most = max(1, EXTREMES_BYTES // (32 * n_modes * -(-t.size // block)))
+    if cross:
+        left = np.zeros(B, bool)
+        left[rest] = True
+        n_left = int(np.unique(inp_idx[rest]).size)
+        step = max(1, most // n_left)  # systems a group, each with every input left
         groups = [
             (np.arange(n_u)[:, None] * n_s + np.arange(i, min(i + step, n_s))).ravel()
             for i in range(0, n_s, step)
         ]
+        groups = [g[left[g]] for g in groups]
     else:
-        sys_idx = np.zeros(B, np.int64) if one_s else p_idx
-        inp_idx = np.zeros(B, np.int64) if one_u else u_idx
         step = most if one_u else min(chunk, most)
-        groups = [np.arange(i, min(i + step, B)) for i in range(0, B, step)]
-    return _extremes(plans, u_list, sys_idx, inp_idx, groups, t, x0, block, start)
+        groups = [rest[i : i + step] for i in range(0, rest.size, step)]
+    ext[rest] = _extremes(plans, u_list, sys_idx, inp_idx, groups, t, x0, block, start)[rest]
+    return ext
 
 
 def _distinct(objs: list) -> tuple[list, np.ndarray]:
@@ -176,15 +206,17 @@ def _chunk_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int) ->
     return ext
 
 
-def _extremes(plans, inputs, sys_idx, inp_idx, groups, t, x0, L: int, start: int) -> np.ndarray:
+def _extremes(plans, inputs, sys_idx, inp_idx, groups, t, x0, L, start, changes=None):
     """:func:`_chunk_extremes` of the cases ``(plans[sys_idx[c]], inputs[inp_idx[c]])``, a
-    group of case indices at a time (each group's cases sorted by input)."""
+    group of case indices at a time (each group's cases sorted by input); with ``changes``
+    (the inputs' :func:`step_changes`), :func:`step_extremes` instead, or None if it refuses.
+    Rows of cases in no group are left unset."""
     ext = np.empty((sys_idx.size, 2))
     for idx in groups:
         idx = idx[np.argsort(inp_idx[idx], kind="stable")]
         ups, sys_of = np.unique(sys_idx[idx], return_inverse=True)
         uis, inp_of = np.unique(inp_idx[idx], return_inverse=True)
-        ext[idx] = _chunk_extremes(
+        args = (
             [plans[i] for i in ups],
             [inputs[i] for i in uis],
             sys_of,
@@ -194,7 +226,14 @@ def _extremes(plans, inputs, sys_idx, inp_idx, groups, t, x0, L: int, start: int
             L,
             start,
         )
-    return ext
+        if changes is None:
+            ext[idx] = _chunk_extremes(*args)
+            continue
+        got = step_extremes(*args, [changes[i] for i in uis])
+        if got is None:
+            return None
+        ext[idx] = got
+    return ext if changes is None else ext[np.concatenate(groups)]
 
 
 def _scan_in_place(aL: np.ndarray, Z: np.ndarray) -> None:

@@ -192,16 +192,18 @@ def _metrics_one(
         _warn_resolution([system], settings)
         u, sampled = case_inputs(params, excitation, distribution, 1.0, settings)
         x0 = initial_state(system, u, params, excitation, settings)
-        basis = Basis.build(system, [sampled], t, x0=x0[None, :], engine=engine)
         c = np.asarray(values) * scale
-        if settings.metric == "literal" and settings.weighting == "none":
-            a = basis.y[0, int(round(settings.skip * settings.fs)) :]
-            # Exact: rounding is monotone, so max_i c y_i is c max_i y_i (c >= 0; min if c < 0):
+        start = int(round(settings.skip * settings.fs))
+        if settings.metric == "literal" and settings.weighting == "none" and start < t.size:
+            # The unit response's max and min from the block engine (no record formed), then
+            # exact: rounding is monotone, so max_i c y_i is c max_i y_i (c >= 0; min if c < 0):
             # the peak-to-peak of each scaled response without forming it.
-            hi, lo = c * a.max(), c * a.min()
+            top, bottom = block_responses(system, sampled, t, x0=x0[None, :], extremes=start)[0]
+            hi, lo = c * top, c * bottom
             ptp = np.where(c >= 0.0, hi - lo, lo - hi)
             if np.all(np.isfinite(ptp)):  # else metric() says what is wrong
                 return ptp
+        basis = Basis.build(system, [sampled], t, x0=x0[None, :], engine=engine)
         return basis.reduce(c[:, None], rows)
     shared = case_system(params, settings) if variable == "velocity" else None  # else spacing
     ps = _variants(params, variable, [v * scale for v in values])

@@ -128,8 +128,10 @@ def test_sweep_arrays_equal_one_sweep_a_model(p, variable, values, initial_state
 
 
 def test_amplitude_sweep_equals_its_scaled_responses_exactly(p):
-    """The literal metric of an amplitude sweep from the unit response's max and min (rounding
-    is monotone) is the peak-to-peak of each scaled response, bit for bit."""
+    """The literal metric of an amplitude sweep comes from the unit response's max and min: for
+    a scaled record, rounding is monotone, so the max and min of ``c y`` are ``c`` times those of
+    ``y``, bit for bit (checked on the recurrence engine's record); the sweep takes them from the
+    block engine, equal to the recurrence to rounding."""
     from elevib.sim.batch import Basis
     from elevib.sim.run import case_inputs, case_system, initial_state
     from elevib.sim.solver import time_grid
@@ -143,8 +145,11 @@ def test_amplitude_sweep_equals_its_scaled_responses_exactly(p):
         x0 = initial_state(system, u, p, ex, S)
         t = time_grid(S.duration, S.fs)
         basis = Basis.build(system, [sampled], t, x0=x0[None, :], engine="lapack")
-        want = basis.reduce(np.array(values)[:, None] * 1e-3, lambda y: _metric_rows(y, S))
-        np.testing.assert_array_equal(got, want)
+        c = np.array(values) * 1e-3
+        want = basis.reduce(c[:, None], lambda y: _metric_rows(y, S))
+        y = basis.y[0]
+        np.testing.assert_array_equal(want, c * y.max() - c * y.min())  # exact, see above
+        np.testing.assert_allclose(got, want, rtol=1e-11, atol=0)
 
 
 @pytest.mark.parametrize("initial_state", ["rest", "static"])
