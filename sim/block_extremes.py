@@ -15,26 +15,27 @@ from elevib.sim.block import (
     _stack_plans,
     _weights,
 )
+from elevib.sim.block_events import event_extremes, input_events
 from elevib.sim.block_impulses import _add_rows, _impulse_terms, _summed_rows
-from elevib.sim.block_steps import step_changes, step_extremes
 from elevib.sim.solver import SampledInput
 
 #: Bytes of the carries (increments and scan) of the cases whose extremes are computed together
 #: (:func:`_chunk_extremes`; fewer groups: fewer Python steps of the scan).
 EXTREMES_BYTES = 32 << 20
-#: Cases of rails of steps computed together by :func:`sim.block_steps.step_extremes`.
-STEP_CASES = 1024
-#: Samples a block of :func:`sim.block_steps.step_extremes` (its work a block does not grow with
+#: Cases of rails of steps or lines computed together by :func:`sim.block_events.event_extremes`.
+EVENT_CASES = 1024
+#: Samples a block of :func:`sim.block_events.event_extremes` (its work a block does not grow with
 #: the block: fewer, longer blocks; its impulses' in-block rows grow with it).
-STEP_BLOCK = 64
+EVENT_BLOCK = 128
 
 
 def block_extremes(plans, u_list, one_s, one_u, cross, t, x0, block, chunk, start) -> np.ndarray:
     """The extremes ``(B, 2)`` of :func:`sim.block.block_responses`, from its plans and inputs
     (one of each, or one a case; ``cross``: every plan with every input, input-major).
 
-    The cases whose input is a rail of steps go to :func:`sim.block_steps.step_extremes` (as
-    events: no products of the input's blocks), the others to :func:`_chunk_extremes`.
+    The cases whose input is a rail of steps or lines go to
+    :func:`sim.block_events.event_extremes` (as events: no products of the input's blocks),
+    the others to :func:`_chunk_extremes`.
     """
     B = (len(plans) * len(u_list)) if cross else max(len(plans), len(u_list))
     if B == 0:
@@ -48,13 +49,13 @@ def block_extremes(plans, u_list, one_s, one_u, cross, t, x0, block, chunk, star
         sys_idx = np.zeros(B, np.int64) if one_s else p_idx
         inp_idx = np.zeros(B, np.int64) if one_u else u_idx
     cols = _live_channels(u_list)
-    changes = [step_changes(u, cols) for u in u_list]
+    kinds = [input_events(u, cols) for u in u_list]
     ext = np.empty((B, 2))
     done = np.zeros(B, bool)
-    steps = np.flatnonzero(np.array([c is not None for c in changes])[inp_idx])
-    for i in range(0, steps.size, STEP_CASES):
-        idx = steps[i : i + STEP_CASES]
-        got = _extremes(plans, u_list, sys_idx, inp_idx, [idx], t, x0, STEP_BLOCK, start, changes)
+    events = np.flatnonzero(np.array([k is not None for k in kinds])[inp_idx])
+    for i in range(0, events.size, EVENT_CASES):
+        idx = events[i : i + EVENT_CASES]
+        got = _extremes(plans, u_list, sys_idx, inp_idx, [idx], t, x0, EVENT_BLOCK, start, kinds)
         if got is not None:
             ext[idx], done[idx] = got, True
     rest = np.flatnonzero(~done)
@@ -206,10 +207,10 @@ def _chunk_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int) ->
     return ext
 
 
-def _extremes(plans, inputs, sys_idx, inp_idx, groups, t, x0, L, start, changes=None):
+def _extremes(plans, inputs, sys_idx, inp_idx, groups, t, x0, L, start, kinds=None):
     """:func:`_chunk_extremes` of the cases ``(plans[sys_idx[c]], inputs[inp_idx[c]])``, a
-    group of case indices at a time (each group's cases sorted by input); with ``changes``
-    (the inputs' :func:`step_changes`), :func:`step_extremes` instead, or None if it refuses.
+    group of case indices at a time (each group's cases sorted by input); with ``kinds`` (the
+    inputs' :func:`input_events`), :func:`event_extremes` instead, or None if it refuses.
     Rows of cases in no group are left unset."""
     ext = np.empty((sys_idx.size, 2))
     for idx in groups:
@@ -226,14 +227,14 @@ def _extremes(plans, inputs, sys_idx, inp_idx, groups, t, x0, L, start, changes=
             L,
             start,
         )
-        if changes is None:
+        if kinds is None:
             ext[idx] = _chunk_extremes(*args)
             continue
-        got = step_extremes(*args, [changes[i] for i in uis])
+        got = event_extremes(*args, [kinds[i] for i in uis])
         if got is None:
             return None
         ext[idx] = got
-    return ext if changes is None else ext[np.concatenate(groups)]
+    return ext if kinds is None else ext[np.concatenate(groups)]
 
 
 def _scan_in_place(aL: np.ndarray, Z: np.ndarray) -> None:

@@ -1,0 +1,624 @@
+"""The block engine's extremes as events: rails of steps, of lines and of sines, no input products.
+
+A rail of steps (every slope zero: the stepped and pulsed rails), of lines (piecewise linear with
+few knots: the triangular rail) or of sines (``D + Re(V z^r)`` on the samples: the sinusoidal
+rail) is a sum of few simple inputs.  The causal convolution of the block engine (see the
+derivation above :data:`sim.block.BLOCK`), ``sum_{r <= j} h[j - r] u+_r``, of each of them is a
+polynomial or a sinusoid and one modal term a mode.  With ``h[0]`` and ``h[e] = Re(sum_m kappa_m
+a_m^(e-1))`` (``e >= 1``) of the block engine:
+
+* **Steps**, ``u+_r = sum_{q <= r} Delta_q`` (``Delta_0 = u+_0``, ``Delta_q = u+_q - u+_q-1``):
+
+      S(d) = sum_{e <= d} h[e] = K + Re(sum_m Q_m a_m^d),
+      K = h[0] + Re(sum_m kappa_m / (1 - a_m)),   Q_m = -kappa_m / (1 - a_m);
+
+  the response is ``K . u+_j`` plus one modal impulse ``Q . Delta_q`` at each step.
+* **Lines**, ``u+_r = sum_{p <= r} gamma_p (r - p + 1)`` (``gamma``: the change of the increment
+  ``delta_p = u+_p - u+_p-1``, non-zero only at and after a knot):
+
+      R(d) = sum_{e <= d} S(e) = K (d + 1) + K2 + Re(sum_m Q2_m a_m^d),
+      K2 = Re(sum_m Q_m / (1 - a_m)),   Q2_m = -Q_m a_m / (1 - a_m);
+
+  the response is ``K . u+_j + K2 . delta_j + E . u'_j`` (``E u'``: the feed-through of the
+  slopes) plus one modal impulse ``Q2 . gamma_p`` at each change.
+* **Sines**, ``u+_r = D + Re(V z^r)`` (``|z| = 1``, ``w = 1 / z``; ``D`` is a step at 0):
+
+      sum_{r <= j} h[j - r] Re(V z^r) = Re(P z^j) + Re(sum_m eps_m a_m^j),
+      P = sum_c V_c H_c,   H_c = h[0] + (1/2) sum_m (A1_m + conj(A2_m)),
+      eps_m = -(1/2) sum_c (V_c A1_m + conj(V_c) A2_m),
+      A1_m = kappa_m w / (1 - a_m w),   A2_m = kappa_m conj(w) / (1 - a_m conj(w)).
+
+So the response of a case is a piecewise polynomial of degree one and a sinusoid, plus the modal
+impulses of :mod:`sim.block_impulses` (initial state, jumps, cut intervals) and those above.  The
+modal state is carried from event to event, ``E_e = a^(q_e - q_e-1) E_e-1 + eps_e`` (a scan over
+the few events, not over the blocks), and the carry of block ``b`` is that of its last earlier
+event, ``X_b = E_e a^(bL - q_e)``: ``a^(s L - q_e)`` once an event, ``aL^(b - s)`` from a table
+a system.  Each case's samples are then one product ``[X_b | c0_b | c1_b | P z^(bL)] @ [Re a^i;
+-Im a^i; 1; i + 1; Re z^i; -Im z^i]`` (``c0 + c1 (i + 1)``: the polynomial part from the samples
+before the block) and the events' in-block rows, as in :mod:`sim.block_extremes`, with no blocks
+of the input, no ``[T^T | Gamma^T]`` weights and no scan over blocks.  The numbers are those of
+the block engine to rounding (it sums the same series in another order).  A mode with ``a``
+within :data:`NEAR_ONE` of 1 (:data:`LINE_NEAR_ONE` for lines: ``1 / (1 - a)^2`` amplifies
+rounding), a rail with knots at more than :data:`LINE_KNOTS` of the samples that is not a sine
+to :data:`SINE_FIT` of its amplitude, or a sine with a feed-through of the slopes leaves the
+cases to it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from elevib.sim.block import _live_channels, _stack_plans
+from elevib.sim.block_impulses import SHIFT_MAX, _summed_rows
+from elevib.sim.solver import SampledInput, _phi1, _phi2
+
+#: Smallest ``|1 - a|`` of a visible mode for rails of steps and sines (``1 / (1 - a)``).
+NEAR_ONE = 1e-6
+#: Smallest ``|1 - a|`` of a visible mode for rails of lines (``1 / (1 - a)^2``).
+LINE_NEAR_ONE = 1e-3
+#: Largest share of samples with a knot for which a rail is taken as lines (a smooth rail,
+#: interpolated between every two samples, may be a sine).
+LINE_KNOTS = 0.05
+#: Largest deviation of the samples from a fitted ``D + Re(V z^r)``, relative to their largest
+#: value, for which a rail is taken as a sine (the rounding of the samples is ~1e-15).
+SINE_FIT = 1e-12
+
+
+def input_events(s: SampledInput, cols: np.ndarray):
+    """What the rows ``cols`` of ``s`` are as events: ``("steps", q)`` for a rail of steps
+    (``q``: the samples ``> 0`` where ``u+`` may change), ``("lines", g, k, gj)`` for a rail of
+    lines (``g``: its knots on the grid, ``k``: the intervals cut by a knot, ``gj``: the knots of
+    ``g`` with a jump), ``("sines", D, V, z)`` for a rail of sines (each row ``D + Re(V z^r)``),
+    or None.
+
+    From the builder's word where it gives it (``jumps``: the knots on the grid; an array of zero
+    strides for the slopes: a rail of steps, see :func:`sim.block._constant_blocks`), else from
+    exact comparisons of the samples (a slope changes only at a knot: it is one value a segment)
+    and, for a sine, a least-squares fit checked on every sample.
+    """
+    sl = s.slope
+    N = s.plus.shape[1]
+    if s.jumps is not None and sl.size and not any(sl.strides) and sl.flat[0] == 0.0:
+        q = np.concatenate((s.jumps, s.sub_k + 1))
+        return "steps", np.unique(q[(q > 0) & (q < N)])
+    if not np.any(sl[cols]):  # u+ may change anywhere: where it does (exact comparisons)
+        x = s.plus[cols]
+        return "steps", np.flatnonzero(np.any(x[:, 1:] != x[:, :-1], axis=0)) + 1
+    if s.jumps is not None:
+        g = s.jumps
+    else:
+        change = np.zeros(N, bool)
+        for c in cols:  # exact: a knot on the grid is a jump or a change of slope
+            change |= s.plus[c] != s.minus[c]
+            change[1:] |= sl[c, 1:] != sl[c, :-1]
+        change[0] = False
+        g = np.flatnonzero(change)
+    if g.size + s.sub_k.size <= LINE_KNOTS * N:
+        g = np.unique(g[(g > 0) & (g < N)])
+        jumps = np.any(s.plus[np.ix_(cols, g)] != s.minus[np.ix_(cols, g)], axis=0)
+        return "lines", g, np.unique(s.sub_k), g[jumps]
+    if s.sub_k.size or np.any(s.plus[cols] != s.minus[cols]):
+        return None
+    return _sine(s.plus[cols])
+
+
+def _sine(u: np.ndarray):
+    """``("sines", D, V, z)`` with every row of ``u`` (C, N) ``D + Re(V z^r)`` to
+    :data:`SINE_FIT` of the largest value, or None.  ``z = exp(i theta)``: theta from the
+    second differences of the largest row, refined by two Gauss-Newton steps on all of it."""
+    C, N = u.shape
+    big = int(np.argmax(np.max(np.abs(u), axis=1)))
+    x = u[big]
+    top = float(np.max(np.abs(x)))
+    if N < 8 or top == 0.0:
+        return None
+    # u_r+1 + u_r-1 = 2 cos(theta) u_r + const, by least squares.
+    A = np.stack((x[1:-1], np.ones(N - 2)), axis=1)
+    coef = np.linalg.lstsq(A, x[2:] + x[:-2], rcond=None)[0]
+    if not -1.0 < coef[0] / 2.0 < 1.0:
+        return None
+    theta = float(np.arccos(coef[0] / 2.0))
+    r = np.arange(N, dtype=float)
+    for _ in range(2):  # x = D + a cos(theta r) + b sin(theta r), theta refined
+        c, s_ = np.cos(theta * r), np.sin(theta * r)
+        p = np.linalg.lstsq(np.stack((np.ones(N), c, s_), axis=1), x, rcond=None)[0]
+        J = np.stack((np.ones(N), c, s_, r * (p[2] * c - p[1] * s_)), axis=1)
+        theta += float(np.linalg.lstsq(J, x - J[:, :3] @ p, rcond=None)[0][3])
+    basis = np.stack((np.ones(N), np.cos(theta * r), np.sin(theta * r)), axis=1)
+    p = np.linalg.lstsq(basis, u.T, rcond=None)[0]  # (3, C)
+    if np.max(np.abs(basis @ p - u.T)) > SINE_FIT * top:
+        return None
+    return "sines", p[0], p[1] - 1j * p[2], complex(np.exp(1j * theta))
+
+
+def _terms(sp: dict, cols: np.ndarray, lines: bool) -> dict | None:
+    """``K``, ``Q`` and, for rails of lines, ``K2``, ``Q2`` of each system (see above): (B, C)
+    and (B, n, C), with ``kappa``, ``h[0]`` and ``a``; None when a visible mode is too close to
+    ``a = 1`` for them."""
+    lam, cm, h = sp["lam"], sp["Cm"], float(sp["h"])
+    g = sp["Gm"][:, :, cols]  # (B, n, C)
+    a = np.exp(lam * h)
+    kappa = cm[..., None] * g * (sp["beta"] * a + sp["alpha"])[..., None]
+    gap = 1.0 - a
+    seen = np.abs(cm) > 0.0  # padded modes carry Cm = G = 0 (and a = 1)
+    if np.any(seen & (np.abs(gap) < (LINE_NEAR_ONE if lines else NEAR_ONE))):
+        return None
+    safe = np.where(seen, gap, 1.0)[..., None]
+    Q = -kappa / safe
+    h0 = (cm[..., None] * sp["beta"][..., None] * g).sum(axis=1).real + sp["d"][:, cols]
+    K = h0 - Q.sum(axis=1).real
+    terms = {"K": K, "Q": Q, "kappa": kappa, "h0": h0, "a": a}
+    if lines:
+        terms.update(K2=(Q / safe).sum(axis=1).real, Q2=-Q * (a[..., None] / safe))
+    else:
+        terms.update(K2=np.zeros_like(K), Q2=np.zeros_like(Q))
+    return terms
+
+
+def event_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int, kinds):
+    """Max and min ``(cases, 2)`` over samples ``start`` .. N - 1 of the cases
+    ``(plans[sys_of[c]], inputs[inp_of[c]])`` whose inputs are rails of steps, lines or sines
+    (``kinds``: :func:`input_events` of each input), computed as events (see the module
+    docstring); None when a system has a mode too close to ``a = 1`` for them, an event's
+    ``|a^-d|`` could overflow or a sine meets a feed-through of the slopes."""
+    Bs, Bc, N = len(plans), sys_of.size, t.size
+    nb = -(-N // L)
+    sp = _stack_plans(plans)
+    lam, h = sp["lam"], float(sp["h"])
+    n = lam.shape[1]
+    cols = _live_channels(inputs)
+    lines = any(k[0] == "lines" for k in kinds)
+    sines = any(k[0] == "sines" for k in kinds)
+    if sines and np.any(sp["e"][:, cols]):
+        return None
+    terms = _terms(sp, cols, lines)
+    if terms is None:
+        return None
+    rd = _Read.of(inputs, cols, kinds, L, N)
+    case, q, eps, poly = _events(t, rd, sp, sys_of, inp_of, cols, x0, terms)
+    # The events of each case summed by sample, sorted by case then sample.
+    key, eps = _summed_rows(case * N + q, eps)
+    poly = _summed_rows(case * N + q, poly)[1]  # the same keys, the same order
+    case, q = key // N, key % N
+    j = sys_of[case]
+    ps = q % L
+    poly[:, 0] -= poly[:, 1] * ps  # c1 (i - d + 1) = c1 (i + 1) - c1 d
+    shift = -lam[j] * (h * ps)[:, None]  # a^-d of each event's place d in its block
+    if np.max(shift.real, initial=0.0) > SHIFT_MAX:
+        return None  # |a^-d| could overflow: the block engine's own in-block sums take them
+    first = np.r_[0, np.flatnonzero(case[1:] != case[:-1]) + 1]
+    dq = np.diff(np.r_[0, q])
+    dq[first] = 0
+    E = _event_states(first, np.exp(lam[j] * (h * dq)[:, None]), eps)
+    # Each case's blocks, one row a block: [X_b (Re, Im) | c0_b | c1_b | P z^(bL) (Re, Im)].
+    w = 2 * n + 1 + lines + 2 * sines
+    Xa = np.zeros((Bc, nb, w))
+    _carries(Xa, E, case, q, j, lam, h, L, nb, Bs)
+    K = terms["K"]
+    weights = np.stack((K, terms["K2"], sp["e"][:, cols]), axis=1).reshape(
+        Bs, -1
+    )  # of u+, delta, u'
+    n_in = len(inputs)
+    c0 = rd.before[:, 1:].reshape(n_in * (nb - 1), -1) @ weights.T  # every input, every system
+    Xa[:, 1:, 2 * n] = c0.reshape(n_in, nb - 1, Bs)[inp_of, :, sys_of]
+    if lines:
+        c1 = rd.before[:, 1:, 1].reshape(n_in * (nb - 1), -1) @ K.T
+        Xa[:, 1:, 2 * n + 1] = c1.reshape(n_in, nb - 1, Bs)[inp_of, :, sys_of]
+    # [Re a^i; -Im a^i; 1; i + 1] of each system; [Re z^i; -Im z^i] of each sine, a case.
+    pw = np.exp(lam[..., None] * (h * np.arange(L)))  # (Bs, n, L)
+    tab = np.zeros((Bs, w, L))
+    tab[:, : 2 * n].reshape(Bs, n, 2, L)[:, :, 0] = pw.real
+    tab[:, : 2 * n].reshape(Bs, n, 2, L)[:, :, 1] = -pw.imag
+    tab[:, 2 * n] = 1.0
+    if lines:
+        tab[:, 2 * n + 1] = np.arange(1, L + 1)
+    ztab = np.zeros((n_in, 2, L))
+    if sines:
+        Xa[..., w - 2 :].view(complex)[..., 0] = _steady(rd, inp_of, sys_of, terms, nb, L)
+        for k in np.flatnonzero(rd.is_sine):
+            zi = rd.z[k] ** np.arange(L)
+            ztab[k] = zi.real, -zi.imag
+    # Each event's in-block row: Re((eps a^-d) . a^i) + c0 + c1 (i + 1), from i = d on.
+    es = np.zeros((case.size, w))
+    es[:, : 2 * n].view(complex)[...] = eps * np.exp(shift)
+    es[:, 2 * n : 2 * n + 1 + lines] = poly[:, : 1 + lines]
+    rb = np.r_[first, case.size]
+    blk = q // L
+    # Rank: the events before it in its block; each case's events by rank, so that one pass
+    # a rank adds rows to distinct blocks (passes: the bounds of each case's ranks).
+    same = np.r_[False, (blk[1:] == blk[:-1]) & (case[1:] == case[:-1])]
+    at = np.arange(case.size)
+    rank = at - np.maximum.accumulate(np.where(same, 0, at))
+    order = np.lexsort((rank, case))
+    es, ps, blk = es[order], ps[order], blk[order]
+    key = case[order] * (int(rank.max(initial=0)) + 1) + rank[order]
+    cuts = np.r_[0, np.flatnonzero(key[1:] != key[:-1]) + 1, case.size]  # rank segments
+    cb = np.searchsorted(cuts, rb)  # each case's segments: cuts[cb[c]] .. cuts[cb[c + 1]]
+    tri = np.ascontiguousarray(np.tril(np.ones((L, L))).T)  # tri[d, i] = 1 for i >= d
+    y = np.empty((nb, L))
+    flat = y.reshape(nb * L)[start:N]
+    ext = np.empty((Bc, 2))
+    tc = np.empty((w, L))
+    sine_case = rd.is_sine[inp_of]
+    for c in range(Bc):
+        tj = tab[sys_of[c]]
+        if sine_case[c]:  # the system's table with the sine's rows
+            tc[:] = tj
+            tc[w - 2 :] = ztab[inp_of[c]]
+            tj = tc
+        np.matmul(Xa[c], tj, out=y)
+        r0, r1 = rb[c], rb[c + 1]
+        R = es[r0:r1] @ tj
+        R *= tri[ps[r0:r1]]
+        for a, b in zip(cuts[cb[c] : cb[c + 1]], cuts[cb[c] + 1 : cb[c + 1] + 1], strict=True):
+            y[blk[a:b]] += R[a - r0 : b - r0]
+        ext[c] = flat.max(), flat.min()
+    return ext
+
+
+def _carries(Xa, E, case, q, j, lam, h: float, L: int, nb: int, Bs: int) -> None:
+    """Write each case's carries ``X_b`` (Re, Im) into ``Xa[c, b, :2 n]`` (block 0: zero): block
+    ``b >= 1`` takes the last event before ``bL``, ``X_b = E a^(sL - q) aL^(b - s)``."""
+    n = lam.shape[1]
+    s_blk = q // L + 1
+    nxt = np.r_[q[1:] // L, 0]
+    nxt[np.r_[case[1:] != case[:-1], True]] = nb - 1
+    runs = np.maximum(nxt - (s_blk - 1), 0)  # blocks s .. nxt
+    ev = np.repeat(np.arange(case.size), runs)
+    lag = np.arange(ev.size) - np.repeat(np.cumsum(runs) - runs, runs)
+    table = np.empty((Bs, nb, n), complex)
+    table[:, 0] = 1.0
+    table[:, 1:] = np.exp(lam * (h * L))[:, None, :]
+    np.cumprod(table, axis=1, out=table)  # aL^k, k = 0 .. nb - 1
+    Ge = E * np.exp(lam[j] * (h * (s_blk * L - q))[:, None])
+    np.multiply(
+        np.take(Ge, ev, axis=0).reshape(-1, nb - 1, n),
+        np.take(table.reshape(Bs * nb, n), j[ev] * nb + lag, axis=0).reshape(-1, nb - 1, n),
+        out=Xa[:, 1:, : 2 * n].view(complex),
+    )
+
+
+def _steady(rd, inp_of, sys_of, terms, nb: int, L: int) -> np.ndarray:
+    """``P z^(bL)`` (Bc, nb) of each case (zero for a case whose input is not a sine)."""
+    kappa, h0, a = terms["kappa"], terms["h0"], terms["a"]
+    out = np.zeros((sys_of.size, nb), complex)
+    for k in np.flatnonzero(rd.is_sine):
+        mine = np.flatnonzero(inp_of == k)
+        js = sys_of[mine]
+        P, _ = _sine_response(rd, k, kappa[js], h0[js], a[js])
+        out[mine] = P[:, None] * (rd.z[k] ** (L * np.arange(nb)))[None, :]
+    return out
+
+
+def _sine_response(rd, k: int, kappa, h0, a):
+    """``P`` (b,) and ``eps`` (b, n) of the sine of input ``k`` for systems ``kappa`` (b, n, C),
+    ``h0`` (b, C), ``a`` (b, n) (see the module docstring)."""
+    w = 1.0 / rd.z[k]
+    V = rd.V[k]  # (C,)
+    seen = kappa != 0.0  # padded modes: no term
+    A1 = np.where(seen, kappa * w / np.where(seen, 1.0 - a[..., None] * w, 1.0), 0.0)
+    wc = np.conj(w)
+    A2 = np.where(seen, kappa * wc / np.where(seen, 1.0 - a[..., None] * wc, 1.0), 0.0)
+    H = h0 + 0.5 * (A1 + np.conj(A2)).sum(axis=1)  # (b, C)
+    P = H @ V
+    eps = -0.5 * (A1 @ V + A2 @ np.conj(V))  # (b, n)
+    return P, eps
+
+
+@dataclass
+class _Read:
+    """What the events are made of, read from the inputs in a few gathers: ``vp`` and ``vm``,
+    the samples of ``u+`` and ``u-`` (C, ...) at the places each input lists (see :meth:`of`),
+    ``vs`` those of the slopes of the rails of lines, their offsets, and ``before``, a row an
+    input, ``[u+, delta, u']`` before each block (n_in, nb, 3, C): ``delta`` and ``u'`` zero for a
+    rail of steps or sines (its steps and sine carry them; ``u+`` is ``D`` for a sine)."""
+
+    jq: list
+    ks: list
+    chg: list
+    slo: list
+    is_line: np.ndarray
+    is_sine: np.ndarray
+    sizes: np.ndarray
+    off: np.ndarray
+    moff: np.ndarray
+    vp: np.ndarray
+    vm: np.ndarray
+    vs: list
+    before: np.ndarray
+    D: np.ndarray
+    V: np.ndarray
+    z: np.ndarray
+    sub: dict
+
+    @classmethod
+    def of(cls, inputs, cols, kinds, L: int, N: int) -> _Read:
+        """Per input, in this order: ``u+`` at 0, at its jumps, at its changes ``p``, ``p - 1``
+        and ``p - 2`` (the steps of a rail of steps, the ``gamma`` of a rail of lines), at its
+        cut intervals ``k`` and at the last two samples before each block; ``u-`` at the jumps
+        and at ``k + 1``; the slope of a rail of lines at its changes of slope and the sample
+        before, at 0 and before each block."""
+        nb = -(-N // L)
+        C = cols.size
+        n_in = len(inputs)
+        is_line = np.array([k[0] == "lines" for k in kinds])
+        is_sine = np.array([k[0] == "sines" for k in kinds])
+        jq = [_jump_candidates(s, cols) for s in inputs]
+        ks = [np.unique(s.sub_k) for s in inputs]
+        chg, slo = [], []
+        for kind in kinds:
+            if kind[0] == "lines":
+                gam, sl = _line_changes(kind)
+                chg.append(gam[gam < N]), slo.append(sl[(sl > 0) & (sl < N)])
+            else:
+                chg.append(kind[1] if kind[0] == "steps" else np.zeros(0, np.int64))
+                slo.append(np.zeros(0, np.int64))
+        ends = np.arange(L - 1, N, L)[: nb - 1]  # the last sample before each block b >= 1
+        sizes = np.array(
+            [
+                [1, a.size, b.size, b.size, b.size, c.size, ends.size, ends.size]
+                for a, b, c in zip(jq, chg, ks, strict=True)
+            ]
+        )
+        vp, vm, vs = [], [], []
+        at = cols[:, None] * N  # flat index of sample 0 of each live row
+        for k, s in enumerate(inputs):
+            p = chg[k]
+            idx = (0, jq[k], p, p - 1, np.maximum(p - 2, 0), ks[k], ends, ends - 1)
+            vp.append(np.ascontiguousarray(s.plus).take(at + np.hstack(idx)))
+            mi = np.concatenate((jq[k], ks[k] + 1))
+            vm.append(np.ascontiguousarray(s.minus).take(at + mi))
+            if is_line[k]:
+                sidx = np.concatenate((slo[k], slo[k] - 1, [0], ends))
+                vs.append(np.ascontiguousarray(s.slope).take(at + sidx))
+        vp = np.concatenate(vp, axis=1)  # (C, sum of the sizes)
+        vm = np.concatenate(vm, axis=1)
+        off = (np.cumsum(sizes.ravel()) - sizes.ravel()).reshape(sizes.shape)
+        moff = np.cumsum(np.r_[0, sizes[:, 1] + sizes[:, 5]])[:-1]
+        D = np.zeros((n_in, C))
+        V = np.zeros((n_in, C), complex)
+        z = np.ones(n_in, complex)
+        for k in np.flatnonzero(is_sine):
+            _, D[k], V[k], z[k] = kinds[k]
+        before = np.zeros((n_in, nb, 3, C))  # zero before block 0: u+_0 is a change at q = 0
+        u_end = vp[:, _spans(off[:, 6], sizes[:, 6])[1]].reshape(C, n_in, -1).transpose(1, 2, 0)
+        before[:, 1:, 0] = u_end
+        before[is_sine, 1:, 0] = D[is_sine, None, :]
+        if is_line.any():
+            u_pre = vp[:, _spans(off[:, 7], sizes[:, 7])[1]].reshape(C, n_in, -1)
+            before[is_line, 1:, 1] = (u_end - u_pre.transpose(1, 2, 0))[is_line]
+        sub = {  # the sub-intervals of the cut intervals, flat
+            "input": np.repeat(np.arange(n_in), [s.sub_k.size for s in inputs]),
+            "k": np.concatenate([s.sub_k for s in inputs]),
+            "a": np.concatenate([s.sub_a for s in inputs]),
+            "b": np.concatenate([s.sub_b for s in inputs]),
+            "start": np.concatenate([s.sub_start[cols] for s in inputs], axis=1),
+            "end": np.concatenate([s.sub_end[cols] for s in inputs], axis=1),
+        }
+        return cls(
+            jq, ks, chg, slo, is_line, is_sine, sizes, off, moff, vp, vm, vs, before, D, V, z, sub
+        )
+
+    def part(self, i: int, o: np.ndarray | None = None):
+        """The input of each row of part ``i`` (see :meth:`of`) and its flat positions in vp
+        (or from the offsets ``o``)."""
+        return _spans(self.off[:, i] if o is None else o, self.sizes[:, i])
+
+
+#: Rows (events times cases) of the padded arrays of one pass of :func:`_event_states`.
+SCAN_ROWS = 1 << 16
+
+
+def _event_states(first: np.ndarray, f: np.ndarray, eps: np.ndarray) -> np.ndarray:
+    """The modal state after each event, ``E_e = f_e E_e-1 + eps_e`` within each case (events
+    flat, case by case from the offsets ``first``; ``E = eps`` at a case's first event).
+
+    A step a place in the cases' event lists, over all the cases of a pass at once (padded with
+    no change); the cases go in passes of at most :data:`SCAN_ROWS` padded rows.
+    """
+    M, n = eps.shape
+    counts = np.diff(np.r_[first, M])
+    E = np.empty_like(eps)
+    c0 = 0
+    while c0 < first.size:
+        c1, most = c0 + 1, counts[c0]
+        while c1 < first.size and max(most, counts[c1]) * (c1 + 1 - c0) <= SCAN_ROWS:
+            most = max(most, counts[c1])
+            c1 += 1
+        lo, hi = first[c0], first[c1] if c1 < first.size else M
+        case = np.repeat(np.arange(c1 - c0), counts[c0:c1])
+        pos = np.arange(hi - lo) - np.repeat(first[c0:c1] - lo, counts[c0:c1])
+        F = np.ones((most, c1 - c0, n), complex)
+        P = np.zeros((most, c1 - c0, n), complex)
+        F[pos, case] = f[lo:hi]
+        P[pos, case] = eps[lo:hi]
+        for p in range(1, most):
+            P[p] += F[p] * P[p - 1]
+        E[lo:hi] = P[pos, case]
+        c0 = c1
+    return E
+
+
+def _jump_candidates(s: SampledInput, cols: np.ndarray) -> np.ndarray:
+    """The samples ``q > 0`` where ``u+`` and ``u-`` may differ (see :func:`_impulses`)."""
+    if s.jumps is not None:  # the builder's candidates
+        return np.unique(s.jumps[s.jumps > 0])
+    jumps = np.zeros(s.plus.shape[1], bool)
+    for c in cols:  # exact: u+ - u- is zero exactly where u+ == u- (finite values)
+        jumps |= s.plus[c] != s.minus[c]
+    jumps[0] = False  # u-_0 is never used
+    return np.flatnonzero(jumps)
+
+
+def _pairs(rows_input: np.ndarray, first: np.ndarray, count: np.ndarray):
+    """Every (row, case) pair of rows of inputs (``rows_input``: each row's input) and the cases
+    of each input (input ``k``: cases ``first[k] .. first[k] + count[k] - 1``)."""
+    rep = count[rows_input]
+    row = np.repeat(np.arange(rows_input.size), rep)
+    within = np.arange(row.size) - np.repeat(np.cumsum(rep) - rep, rep)
+    return row, first[rows_input][row] + within
+
+
+def _spans(o: np.ndarray, n_of: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For spans of ``n_of[i]`` positions from ``o[i]``: the span of each position and the
+    positions, flat."""
+    ri = np.repeat(np.arange(n_of.size), n_of)
+    return ri, np.repeat(o - (np.cumsum(n_of) - n_of), n_of) + np.arange(ri.size)
+
+
+def _line_changes(kind) -> tuple[np.ndarray, np.ndarray]:
+    """The samples of a rail of lines where ``gamma`` (the change of the increment) and where
+    the slope may be non-zero: 1 and, after each knot on the grid ``g``, ``g + 1`` (and ``g``
+    if it jumps: else ``u`` is on one line over ``g - 2 .. g``); after each cut interval ``k``,
+    ``k + 1`` and ``k + 2``; the slope at ``g`` and ``k + 1``."""
+    _, g, k, gj = kind
+    gam = np.unique(np.concatenate(([1], gj, g + 1, k + 1, k + 2)))
+    return gam, np.unique(np.concatenate((g, k + 1)))
+
+
+def _events(t, rd: _Read, sp, sys_of, inp_of, cols, x0, terms):
+    """Every event of every case, flat: case, sample ``q``, modal impulse ``eps`` (n) and the
+    polynomial part it starts ``(c0, c1)`` (``c0 + c1 (i - d + 1)`` from its place ``d`` on, d
+    not yet taken off).
+
+    The impulses of :func:`sim.block_impulses._impulses` (the value at ``q = 0``, the jumps on
+    the grid, the cut intervals as the exact forcing minus the plain hold's,
+    :func:`sim.solver._interior_corrections`), the steps ``Q . Delta_q`` or the changes
+    ``Q2 . gamma_p`` and those of the slopes, and the sines' impulses at 0, computed for all the
+    cases at once.
+    """
+    first = np.searchsorted(inp_of, np.arange(len(rd.jq)))
+    count = np.diff(np.r_[first, inp_of.size])
+    out = []
+
+    def add(ri, q, make):
+        """Events of the rows ``ri`` (their inputs) at ``q``, every case of each input;
+        ``make(row, case, j)`` gives their eps and (c0, c1) (None: zero)."""
+        row, case = _pairs(ri, first, count)
+        eps, c0, c1 = make(row, case, sys_of[case])
+        z = np.zeros(case.size)
+        poly = np.stack((z if c0 is None else c0, z if c1 is None else c1), axis=1)
+        out.append((case, q[row], eps, poly))
+
+    _hold_events(add, rd, sp, cols)
+    _change_events(add, rd, terms)
+    if rd.is_line.any() and np.any(sp["e"][:, cols]):
+        _slope_events(add, rd, sp, cols)
+    if any(x.size for x in rd.ks):
+        _cut_events(add, t, rd, sp, cols)
+    if rd.is_sine.any():
+        kappa, h0, a = terms["kappa"], terms["h0"], terms["a"]
+        ri = np.flatnonzero(rd.is_sine)
+
+        def sine(row, case, j):
+            eps = np.empty((case.size, kappa.shape[1]), complex)
+            for k in np.unique(ri[row]):
+                at = ri[row] == k
+                eps[at] = _sine_response(rd, k, kappa[j[at]], h0[j[at]], a[j[at]])[1]
+            return eps, None, None
+
+        add(ri, np.zeros(ri.size, np.int64), sine)
+    if x0 is not None:  # the initial state, at q = 0
+        c = np.arange(sys_of.size)
+        eps = sp["Cm"][sys_of] * np.einsum("bmk,bk->bm", sp["W"][sys_of], x0)
+        out.append((c, np.zeros(c.size, np.int64), eps, np.zeros((c.size, 2))))
+    return tuple(np.concatenate([o[i] for o in out]) for i in range(4))
+
+
+def _hold_events(add, rd: _Read, sp, cols) -> None:
+    """``-Cm beta G v`` at q: ``u+_0`` at 0 and the jumps ``u+ - u-`` at theirs."""
+    cm, gm, beta = sp["Cm"], sp["Gm"][:, :, cols], sp["beta"]
+    ri0, pos0 = rd.part(0)
+    rij, posj = rd.part(1)
+    vals = np.concatenate((rd.vp[:, pos0], rd.vp[:, posj] - rd.vm[:, rd.part(1, rd.moff)[1]]), 1)
+    q = np.concatenate((np.zeros(ri0.size, np.int64), np.concatenate(rd.jq)))
+
+    def make(row, case, j):
+        return -cm[j] * beta[j] * np.einsum("rnc,cr->rn", gm[j], vals[:, row]), None, None
+
+    add(np.concatenate((ri0, rij)), q, make)
+
+
+def _change_events(add, rd: _Read, terms) -> None:
+    """The changes at q (and the start at 0: ``u+_0``, ``D`` for a sine): ``Q Delta`` and
+    ``K Delta`` (steps), ``Q2 gamma``, ``K2 gamma`` and ``K gamma`` (lines; ``gamma_p = u_p -
+    2 u_p-1 + u_p-2`` with ``u_-1 = 0``)."""
+    K, Q, K2, Q2 = (terms[k] for k in ("K", "Q", "K2", "Q2"))
+    n_in = rd.is_line.size
+    ri, pos = rd.part(2)
+    u1, u2, u3 = rd.vp[:, pos], rd.vp[:, rd.part(3)[1]], rd.vp[:, rd.part(4)[1]]
+    p = np.concatenate(rd.chg)
+    line = rd.is_line[ri]
+    d = u1 - u2
+    d[:, line] -= np.where(p[line] >= 2, u2[:, line] - u3[:, line], 0.0)
+    d[:, line & (p == 1)] -= u2[:, line & (p == 1)]  # delta_0 = u_0
+    start = rd.vp[:, rd.off[:, 0]].copy()
+    start[:, rd.is_sine] = rd.D[rd.is_sine].T
+    d = np.concatenate((start, d), axis=1)
+    ri = np.concatenate((np.arange(n_in), ri))
+    q = np.concatenate((np.zeros(n_in, np.int64), p))
+    QQ = np.concatenate((Q, Q2))
+
+    def make(row, case, j):
+        ln = rd.is_line[ri][row]
+        v = d[:, row]
+        kd = np.einsum("rc,cr->r", K[j], v)
+        eps = np.einsum("rnc,cr->rn", QQ[j + ln * Q.shape[0]], v)  # Q2 for rails of lines
+        return eps, np.where(ln, np.einsum("rc,cr->r", K2[j], v), kd), np.where(ln, kd, 0.0)
+
+    add(ri, q, make)
+
+
+def _slope_events(add, rd: _Read, sp, cols) -> None:
+    """``E (u'_p - u'_p-1)`` from p on (``u'_-1 = 0``), and ``u'`` before each block, of each rail
+    of lines (written into ``rd.before``)."""
+    E_feed = sp["e"][:, cols]
+    li = np.flatnonzero(rd.is_line)
+    ns = np.array([rd.slo[k].size for k in li])
+    nends = rd.before.shape[1] - 1
+    soff = np.cumsum(np.r_[0, 2 * ns + 1 + nends])[:-1]
+    vs = np.concatenate(rd.vs, axis=1)
+    rs, pos = _spans(soff, ns)
+    ds = np.concatenate((vs[:, soff + 2 * ns], vs[:, pos] - vs[:, pos + ns[rs]]), axis=1)
+    q = np.concatenate((np.zeros(li.size, np.int64), np.concatenate([rd.slo[k] for k in li])))
+
+    def make(row, case, j):
+        eps = np.zeros((case.size, sp["lam"].shape[1]), complex)
+        return eps, np.einsum("rc,cr->r", E_feed[j], ds[:, row]), None
+
+    add(np.concatenate((li, li[rs])), q, make)
+    e_pos = soff[:, None] + 2 * ns[:, None] + 1 + np.arange(nends)
+    C = cols.size
+    rd.before[li, 1:, 2] = vs[:, e_pos.ravel()].reshape(C, li.size, nends).transpose(1, 2, 0)
+
+
+def _cut_events(add, t, rd: _Read, sp, cols) -> None:
+    """At each cut interval ``k``: the plain hold over it removed, ``-(alpha G u+_k + beta G
+    u-_k+1)``, and the exact forcing of each of its sub-intervals ``[a, b]``, decayed to
+    ``t_k+1`` (:func:`sim.solver._interior_corrections`)."""
+    lam, cm, gm = sp["lam"], sp["Cm"], sp["Gm"][:, :, cols]
+    ri, pos = rd.part(5)
+    v1, v2 = rd.vp[:, pos], rd.vm[:, rd.part(5, rd.moff + rd.sizes[:, 1])[1]]
+
+    def plain(row, case, j):
+        g1 = np.einsum("rnc,cr->rn", gm[j], v1[:, row])
+        g2 = np.einsum("rnc,cr->rn", gm[j], v2[:, row])
+        return -cm[j] * (sp["alpha"][j] * g1 + sp["beta"][j] * g2), None, None
+
+    add(ri, np.concatenate(rd.ks) + 1, plain)
+    sub = rd.sub
+    sk, sa, sb = sub["k"], sub["a"], sub["b"]
+
+    def exact(row, case, j):
+        hs = (sb - sa)[row][:, None]
+        z = lam[j] * hs
+        p2 = _phi2(z) * hs
+        p1 = _phi1(z) * hs
+        g1 = np.einsum("rnc,cr->rn", gm[j], sub["start"][:, row])
+        g2 = np.einsum("rnc,cr->rn", gm[j], sub["end"][:, row])
+        decay = np.exp(lam[j] * (t[sk + 1] - sb)[row][:, None])
+        return cm[j] * decay * ((p1 - p2) * g1 + p2 * g2), None, None
+
+    add(sub["input"], sk + 1, exact)
