@@ -338,7 +338,7 @@ def _blocks(x: np.ndarray, rows: np.ndarray, L: int, out: np.ndarray) -> None:
 def _live_channels(inputs: Sequence[SampledInput]) -> np.ndarray:
     """The channels that carry anything in some input (the others contribute exact zeros);
     channel 0 when none does."""
-    live = np.zeros(inputs[0].plus.shape[0], bool)
+    live = np.zeros(inputs[0].shape[0], bool)
     for s in inputs:
         if s.channels is not None:  # the builder's word: the other rows are zero
             live[s.channels] = True
@@ -510,9 +510,9 @@ def _checked(plans, u_list, t, h: float, x0, B: int):
         if abs(p.h - h) > 1e-12 * h:
             raise ValueError(f"a plan was made for a step of {p.h} s; t has {h} s")
     for s in u_list:
-        if s.plus.shape != (plans[0].Gm.shape[1], t.size):
+        if s.shape != (plans[0].Gm.shape[1], t.size):
             raise ValueError(
-                f"an input has shape {s.plus.shape}; expected ({plans[0].Gm.shape[1]}, {t.size})"
+                f"an input has shape {s.shape}; expected ({plans[0].Gm.shape[1]}, {t.size})"
             )
     if x0 is None:
         return None

@@ -52,6 +52,7 @@ import numpy as np
 
 from elevib.sim.block import _live_channels, _stack_plans
 from elevib.sim.block_impulses import SHIFT_MAX, _summed_rows
+from elevib.sim.rail_samples import read_many
 from elevib.sim.solver import SampledInput, _phi1, _phi2
 
 #: Smallest ``|1 - a|`` of a visible mode for rails of steps and sines (``1 / (1 - a)``).
@@ -64,6 +65,8 @@ LINE_KNOTS = 0.05
 #: Largest deviation of the samples from a fitted ``D + Re(V z^r)``, relative to their largest
 #: value, for which a rail is taken as a sine (the rounding of the samples is ~1e-15).
 SINE_FIT = 1e-12
+#: Samples (spread over the record) a sine is fitted on before it is checked on all of them.
+SINE_SAMPLES = 1024
 
 
 def input_events(s: SampledInput, cols: np.ndarray):
@@ -79,7 +82,7 @@ def input_events(s: SampledInput, cols: np.ndarray):
     and, for a sine, a least-squares fit checked on every sample.
     """
     sl = s.slope
-    N = s.plus.shape[1]
+    N = s.shape[1]
     if s.jumps is not None and sl.size and not any(sl.strides) and sl.flat[0] == 0.0:
         q = np.concatenate((s.jumps, s.sub_k + 1))
         return "steps", np.unique(q[(q > 0) & (q < N)])
@@ -107,28 +110,32 @@ def input_events(s: SampledInput, cols: np.ndarray):
 def _sine(u: np.ndarray):
     """``("sines", D, V, z)`` with every row of ``u`` (C, N) ``D + Re(V z^r)`` to
     :data:`SINE_FIT` of the largest value, or None.  ``z = exp(i theta)``: theta from the
-    second differences of the largest row, refined by two Gauss-Newton steps on all of it."""
+    second differences of the largest row, refined by two Gauss-Newton steps on samples spread
+    over it; ``D`` and ``V`` fitted on those samples, and the fit checked on every sample."""
     C, N = u.shape
     big = int(np.argmax(np.max(np.abs(u), axis=1)))
     x = u[big]
     top = float(np.max(np.abs(x)))
     if N < 8 or top == 0.0:
         return None
-    # u_r+1 + u_r-1 = 2 cos(theta) u_r + const, by least squares.
-    A = np.stack((x[1:-1], np.ones(N - 2)), axis=1)
-    coef = np.linalg.lstsq(A, x[2:] + x[:-2], rcond=None)[0]
-    if not -1.0 < coef[0] / 2.0 < 1.0:
+    # u_r+1 + u_r-1 = 2 cos(theta) u_r + const, by least squares (centred: the slope alone).
+    xm, ym = x[1:-1] - x[1:-1].mean(), x[2:] + x[:-2]
+    half_c = float(xm @ (ym - ym.mean())) / (2.0 * float(xm @ xm)) if xm.any() else 2.0
+    if not -1.0 < half_c < 1.0:
         return None
-    theta = float(np.arccos(coef[0] / 2.0))
-    r = np.arange(N, dtype=float)
+    theta = float(np.arccos(half_c))
+    r = np.unique(np.linspace(0, N - 1, min(N, SINE_SAMPLES)).astype(np.int64)).astype(float)
+    xs = x[r.astype(np.int64)]
     for _ in range(2):  # x = D + a cos(theta r) + b sin(theta r), theta refined
         c, s_ = np.cos(theta * r), np.sin(theta * r)
-        p = np.linalg.lstsq(np.stack((np.ones(N), c, s_), axis=1), x, rcond=None)[0]
-        J = np.stack((np.ones(N), c, s_, r * (p[2] * c - p[1] * s_)), axis=1)
-        theta += float(np.linalg.lstsq(J, x - J[:, :3] @ p, rcond=None)[0][3])
-    basis = np.stack((np.ones(N), np.cos(theta * r), np.sin(theta * r)), axis=1)
-    p = np.linalg.lstsq(basis, u.T, rcond=None)[0]  # (3, C)
-    if np.max(np.abs(basis @ p - u.T)) > SINE_FIT * top:
+        p = np.linalg.lstsq(np.stack((np.ones(r.size), c, s_), axis=1), xs, rcond=None)[0]
+        J = np.stack((np.ones(r.size), c, s_, r * (p[2] * c - p[1] * s_)), axis=1)
+        theta += float(np.linalg.lstsq(J, xs - J[:, :3] @ p, rcond=None)[0][3])
+    basis = np.stack((np.ones(r.size), np.cos(theta * r), np.sin(theta * r)), axis=1)
+    p = np.linalg.lstsq(basis, u[:, r.astype(np.int64)].T, rcond=None)[0]  # (3, C)
+    zr = np.exp(1j * theta * np.arange(N))
+    fit = p[0][:, None] + p[1][:, None] * zr.real + p[2][:, None] * zr.imag
+    if np.max(np.abs(fit - u)) > SINE_FIT * top:
         return None
     return "sines", p[0], p[1] - 1j * p[2], complex(np.exp(1j * theta))
 
@@ -362,19 +369,18 @@ class _Read:
                 for a, b, c in zip(jq, chg, ks, strict=True)
             ]
         )
-        vp, vm, vs = [], [], []
         at = cols[:, None] * N  # flat index of sample 0 of each live row
-        for k, s in enumerate(inputs):
-            p = chg[k]
-            idx = (0, jq[k], p, p - 1, np.maximum(p - 2, 0), ks[k], ends, ends - 1)
-            vp.append(np.ascontiguousarray(s.plus).take(at + np.hstack(idx)))
-            mi = np.concatenate((jq[k], ks[k] + 1))
-            vm.append(np.ascontiguousarray(s.minus).take(at + mi))
-            if is_line[k]:
-                sidx = np.concatenate((slo[k], slo[k] - 1, [0], ends))
-                vs.append(np.ascontiguousarray(s.slope).take(at + sidx))
-        vp = np.concatenate(vp, axis=1)  # (C, sum of the sizes)
-        vm = np.concatenate(vm, axis=1)
+        plus_at = [
+            np.hstack((0, jq[k], p, p - 1, np.maximum(p - 2, 0), ks[k], ends, ends - 1))
+            for k, p in enumerate(chg)
+        ]
+        vp = read_many(inputs, cols, plus_at)  # (C, sum of the sizes)
+        minus_at = [np.concatenate((a, b + 1)) for a, b in zip(jq, ks, strict=True)]
+        vm = read_many(inputs, cols, minus_at, "minus")
+        vs = []
+        for k in np.flatnonzero(is_line):
+            sidx = np.concatenate((slo[k], slo[k] - 1, [0], ends))
+            vs.append(np.ascontiguousarray(inputs[k].slope).take(at + sidx))
         off = (np.cumsum(sizes.ravel()) - sizes.ravel()).reshape(sizes.shape)
         moff = np.cumsum(np.r_[0, sizes[:, 1] + sizes[:, 5]])[:-1]
         D = np.zeros((n_in, C))
@@ -445,7 +451,7 @@ def _jump_candidates(s: SampledInput, cols: np.ndarray) -> np.ndarray:
     """The samples ``q > 0`` where ``u+`` and ``u-`` may differ (see :func:`_impulses`)."""
     if s.jumps is not None:  # the builder's candidates
         return np.unique(s.jumps[s.jumps > 0])
-    jumps = np.zeros(s.plus.shape[1], bool)
+    jumps = np.zeros(s.shape[1], bool)
     for c in cols:  # exact: u+ - u- is zero exactly where u+ == u- (finite values)
         jumps |= s.plus[c] != s.minus[c]
     jumps[0] = False  # u-_0 is never used

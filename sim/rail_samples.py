@@ -20,12 +20,14 @@ The four channels are one periodic piecewise-linear profile read at ``s = offset
 
 from __future__ import annotations
 
+from dataclasses import dataclass, fields
+
 import numpy as np
 
 from elevib.sim.excitation import _MERGE_TOL, PeriodicPiecewiseLinear
 from elevib.sim.solver import SampledInput, _step, grid_tolerance
 
-__all__ = ["sample_rails_many"]
+__all__ = ["StepRail", "read_many", "sample_rails_many"]
 
 
 def _first_last(key: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -150,9 +152,15 @@ def sample_rails_many(
     stop = np.r_[start[1:], N]
     stop[lk[seg + 1]] = N
     counts = stop - start
+    linear = bool(np.any(seg_slope[live] != 0.0))  # exact: zero slopes were set as zeros
+    g = np.rint((T - t[0]) / h).astype(np.int64)
+    inside = (g >= 0) & (g < N)
+    on_grid = inside & (np.abs(T - t[np.clip(g, 0, N - 1)]) <= tol)
+    kk = np.flatnonzero(on_grid)
+    if not linear:  # a rail of steps: its samples made only where they are read
+        return _step_rails(T, case_of, L, R, seg, start, kk, g, t, n, n_rows, live, lk)
     plus = np.empty((n, n_rows, N))  # the live rows are all written below, the others are zero
     plus[:, signs == 0.0] = 0.0
-    linear = bool(np.any(seg_slope[live] != 0.0))  # exact: zero slopes were set as zeros
     if linear:
         slope = np.zeros((n, n_rows, N))
         dt = np.tile(t, n) - np.repeat(T[seg], counts)  # t - T[j] of sample_input
@@ -167,24 +175,34 @@ def sample_rails_many(
             plus[:, c] = np.repeat(R[c, seg], counts).reshape(n, N)
     minus = plus.copy()  # the zero rows too; knots on the grid set their left limits below
     # Knots on the grid take their limits at their sample.
-    g = np.rint((T - t[0]) / h).astype(np.int64)
-    inside = (g >= 0) & (g < N)
-    on_grid = inside & (np.abs(T - t[np.clip(g, 0, N - 1)]) <= tol)
-    kk = np.flatnonzero(on_grid)
     plus[case_of[kk], :, g[kk]] = R[:, kk].T
     minus[case_of[kk], :, g[kk]] = L[:, kk].T
     nxt = kk[~lk[kk]]
     pos_in_seg = np.searchsorted(seg, nxt)  # segment that starts at knot nxt
     if linear:
         slope[case_of[nxt], :, g[nxt]] = seg_slope[:, pos_in_seg].T
-    # Knots strictly inside an interval cut it into sub-intervals.
+    subs = _sub_intervals(
+        T, case_of, L, R, on_grid, t, n, lambda c, k: plus[c, :, k].T, lambda c, k: minus[c, :, k].T
+    )
+    jumps = np.split(g[kk], np.searchsorted(case_of[kk], np.arange(1, n)))  # sorted per case
+    return [
+        SampledInput(plus[i], minus[i], slope[i], k, a, b, s0, s1_, live, jq)
+        for i, (jq, (k, a, b, s0, s1_)) in enumerate(zip(jumps, subs, strict=True))
+    ]
+
+
+def _sub_intervals(T, case_of, L, R, on_grid, t, n, plus_at, minus_at):
+    """The sub-intervals of each case (see :class:`sim.solver.SampledInput`): knots strictly
+    inside an interval cut it; ``plus_at(cases, samples)`` and ``minus_at`` read the samples
+    (rows, M).  A list, a case each, of ``(sub_k, sub_a, sub_b, sub_start, sub_end)``."""
+    h, N = _step(t), t.size
     idx = np.flatnonzero(~on_grid & (T > t[0]) & (T < t[-1]))
     ks = np.floor((T[idx] - t[0]) / h).astype(np.int64)
     ci = case_of[idx]
     first, last = _first_last(ci * N + ks)
     prev = np.r_[0, idx[:-1]] if idx.size else idx
     a1 = np.where(first, t[ks], T[prev])
-    s1 = np.where(first[None, :], plus[ci, :, ks].T, R[:, prev])
+    s1 = np.where(first[None, :], plus_at(ci, ks), R[:, prev])
     kl, cl = ks[last], ci[last]
     sub_k = np.concatenate((ks, kl))
     sub_case = np.concatenate((ci, cl))
@@ -192,20 +210,169 @@ def sample_rails_many(
     sub_a = np.concatenate((a1, T[idx[last]]))[order]
     sub_b = np.concatenate((T[idx], t[kl + 1]))[order]
     sub_start = np.concatenate((s1, R[:, idx[last]]), axis=1)[:, order]
-    sub_end = np.concatenate((L[:, idx], minus[cl, :, kl + 1].T), axis=1)[:, order]
+    sub_end = np.concatenate((L[:, idx], minus_at(cl, kl + 1)), axis=1)[:, order]
     sub_k, sub_case = sub_k[order], sub_case[order]
     cut = np.searchsorted(sub_case, np.arange(1, n))
-    jumps = np.split(g[kk], np.searchsorted(case_of[kk], np.arange(1, n)))  # sorted per case
-    parts = zip(
-        jumps,
-        np.split(sub_k, cut),
-        np.split(sub_a, cut),
-        np.split(sub_b, cut),
-        np.split(sub_start, cut, axis=1),
-        np.split(sub_end, cut, axis=1),
-        strict=True,
+    return list(
+        zip(
+            np.split(sub_k, cut),
+            np.split(sub_a, cut),
+            np.split(sub_b, cut),
+            np.split(sub_start, cut, axis=1),
+            np.split(sub_end, cut, axis=1),
+            strict=True,
+        )
     )
+
+
+def _step_rails(T, case_of, L, R, seg, start, kk, g, t, n, n_rows, live, lk) -> list[StepRail]:
+    """The inputs of :func:`sample_rails_many` for a rail of steps, as :class:`StepRail`: the
+    segments' values and the knots on the grid, kept flat for all the cases."""
+    N = t.size
+    knots = _StepKnots(
+        N=N,
+        seg_key=case_of[seg] * N + start,
+        seg_val=np.ascontiguousarray(R[:, seg]),
+        knot_key=case_of[kk] * N + g[kk],
+        knot_plus=np.ascontiguousarray(R[:, kk]),
+        knot_minus=np.ascontiguousarray(L[:, kk]),
+        seg_bounds=np.searchsorted(case_of[seg], np.arange(n + 1)),
+        knot_bounds=np.searchsorted(case_of[kk], np.arange(n + 1)),
+    )
+    on_grid = np.zeros(T.size, bool)
+    on_grid[kk] = True
+    subs = _sub_intervals(
+        T,
+        case_of,
+        L,
+        R,
+        on_grid,
+        t,
+        n,
+        lambda c, k: knots.values(c, k, "plus"),
+        lambda c, k: knots.values(c, k, "minus"),
+    )
+    slope = np.broadcast_to(np.zeros(()), (n_rows, N))  # zero strides: provably zero
     return [
-        SampledInput(plus[i], minus[i], slope[i], k, a, b, s0, s1_, live, jq)
-        for i, (jq, k, a, b, s0, s1_) in enumerate(parts)
+        StepRail(
+            knots, i, slope, *sub, live, g[kk[knots.knot_bounds[i] : knots.knot_bounds[i + 1]]]
+        )
+        for i, sub in enumerate(subs)
     ]
+
+
+@dataclass(frozen=True)
+class _StepKnots:
+    """The samples of many rails of steps, flat over their cases: segment ``s`` (case-major,
+    in time) holds ``seg_val[:, s]`` from sample ``seg_key[s] % N`` on, and a knot on the grid
+    takes its own limits at its sample (``knot_key``: case ``* N +`` sample)."""
+
+    N: int
+    seg_key: np.ndarray
+    seg_val: np.ndarray
+    knot_key: np.ndarray
+    knot_plus: np.ndarray
+    knot_minus: np.ndarray
+    seg_bounds: np.ndarray
+    knot_bounds: np.ndarray
+
+    def values(self, cases: np.ndarray, samples: np.ndarray, side: str) -> np.ndarray:
+        """``u+`` (``side="plus"``) or ``u-`` of each ``(case, sample)``: (rows, M)."""
+        key = np.asarray(cases) * self.N + np.asarray(samples)
+        out = self.seg_val[:, np.searchsorted(self.seg_key, key, side="right") - 1]
+        if self.knot_key.size:
+            at = np.minimum(np.searchsorted(self.knot_key, key), self.knot_key.size - 1)
+            hit = self.knot_key[at] == key
+            out[:, hit] = (self.knot_plus if side == "plus" else self.knot_minus)[:, at[hit]]
+        return out
+
+    def rows(self, i: int, side: str) -> np.ndarray:
+        """All the samples of case ``i``: (rows, N)."""
+        s0, s1 = self.seg_bounds[i], self.seg_bounds[i + 1]
+        starts = self.seg_key[s0:s1] - i * self.N
+        counts = np.diff(np.r_[starts, self.N])
+        out = np.repeat(self.seg_val[:, s0:s1], counts, axis=1)
+        k0, k1 = self.knot_bounds[i], self.knot_bounds[i + 1]
+        lim = self.knot_plus if side == "plus" else self.knot_minus
+        out[:, self.knot_key[k0:k1] - i * self.N] = lim[:, k0:k1]
+        return out
+
+
+def read_many(inputs, rows: np.ndarray, samples: list, side: str = "plus") -> np.ndarray:
+    """``u+`` (or ``u-``) of the channels ``rows`` of each input at its ``samples`` (a list, an
+    array an input), side by side: (rows, sum of the sizes).  The :class:`StepRail` of one
+    :func:`sample_rails_many` call in one gather, without their samples."""
+    rows = np.asarray(rows)
+    knots = getattr(inputs[0], "_knots", None) if inputs else None
+    if knots is None or any(getattr(u, "_knots", None) is not knots for u in inputs):
+        return np.concatenate(
+            [u.at(rows, q, side) for u, q in zip(inputs, samples, strict=True)], 1
+        )
+    sizes = [np.size(q) for q in samples]
+    cases = np.repeat([u._i for u in inputs], sizes)
+    flat = np.concatenate([np.asarray(q, dtype=np.int64).ravel() for q in samples])
+    return knots.values(cases, flat, side)[rows]
+
+
+_FIELDS = [f.name for f in fields(SampledInput)]
+
+
+class StepRail(SampledInput):
+    """One case of :func:`sample_rails_many` for a rail of steps: a :class:`SampledInput` whose
+    samples ``plus`` and ``minus`` are made when first read, and read at a few samples without
+    them (:meth:`at`: what the block engine's events read, :mod:`sim.block_events`).
+    ``dataclasses.replace`` needs the plain input: ``replace(rail.sampled(), ...)``."""
+
+    def __init__(
+        self,
+        knots: _StepKnots,
+        i: int,
+        slope,
+        sub_k,
+        sub_a,
+        sub_b,
+        sub_start,
+        sub_end,
+        channels,
+        jumps,
+    ) -> None:
+        for name, value in (
+            ("slope", slope),
+            ("sub_k", sub_k),
+            ("sub_a", sub_a),
+            ("sub_b", sub_b),
+            ("sub_start", sub_start),
+            ("sub_end", sub_end),
+            ("channels", channels),
+            ("jumps", jumps),
+            ("_knots", knots),
+            ("_i", i),
+        ):
+            object.__setattr__(self, name, value)
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return (self._knots.seg_val.shape[0], self._knots.N)
+
+    @property
+    def plus(self) -> np.ndarray:  # type: ignore[override]
+        return self._made("plus")
+
+    @property
+    def minus(self) -> np.ndarray:  # type: ignore[override]
+        return self._made("minus")
+
+    def _made(self, side: str) -> np.ndarray:
+        if side not in self.__dict__:
+            made = self._knots.rows(self._i, side)
+            made.flags.writeable = False
+            self.__dict__[side] = made
+        return self.__dict__[side]
+
+    def sampled(self) -> SampledInput:
+        return SampledInput(*(getattr(self, f) for f in _FIELDS))
+
+    def at(self, rows, samples, side: str = "plus") -> np.ndarray:
+        samples = np.asarray(samples, dtype=np.int64)
+        got = self._knots.values(np.full(samples.size, self._i), samples, side)
+        return got[np.asarray(rows)]

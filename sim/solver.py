@@ -160,6 +160,22 @@ class SampledInput:
     channels: np.ndarray | None = None
     jumps: np.ndarray | None = None
 
+    @property
+    def shape(self) -> tuple[int, int]:
+        """``(n_in, N)``: channels and samples."""
+        return self.plus.shape
+
+    def at(self, rows: np.ndarray, samples: np.ndarray, side: str = "plus") -> np.ndarray:
+        """``u+`` (``side="plus"``) or ``u-`` of the channels ``rows`` at ``samples``:
+        (rows, samples)."""
+        a = np.ascontiguousarray(self.plus if side == "plus" else self.minus)
+        return a.take(np.asarray(rows)[:, None] * a.shape[1] + np.asarray(samples)[None, :])
+
+    def sampled(self) -> SampledInput:
+        """This input with its arrays (a plain :class:`SampledInput`; see
+        :class:`sim.rail_samples.StepRail`, which makes them when read)."""
+        return self
+
     def scaled(self, factor: float) -> SampledInput:
         """The same input multiplied by ``factor`` (the knots do not move)."""
         return SampledInput(

@@ -17,7 +17,7 @@ from elevib.sim.batch import Basis, _check_grid
 from elevib.sim.block import block_responses, fill_modal_forms, modal_plans, restrict_plan
 from elevib.sim.excitation import channel_offsets, distribution_signs, make_profile
 from elevib.sim.params import Parameters
-from elevib.sim.rail_samples import sample_rails_many
+from elevib.sim.rail_samples import read_many, sample_rails_many
 from elevib.sim.run import (
     ResolutionWarning,
     Settings,
@@ -275,7 +275,7 @@ def _point_inputs(ps, systems, excitation, distribution, amplitude, settings, li
     )
     rows = np.flatnonzero(distribution_signs(distribution) != 0.0) if live_only else slice(None)
     u0 = np.zeros((len(inputs), 4))
-    u0[:, rows] = np.array([u.plus[:, 0] for u in inputs])  # the other channels are zero
+    u0[:, rows] = read_many(inputs, np.arange(inputs[0].shape[0]), [[0]] * len(inputs)).T
     return inputs, start_states(list(systems), u0, settings), live_only
 
 

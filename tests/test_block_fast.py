@@ -242,7 +242,8 @@ def test_constant_blocks_of_a_rail_of_steps_from_its_knots(points, ex, block):
     v0 = np.array([p.v0 for p in ps])
     for u in sample_rails_many(prof, offsets, v0, signs, S.duration, T, live_only=True):
         assert not any(u.slope.strides)  # the knowledge the fast path takes
-        by_samples = _constant_blocks(replace(u, slope=np.zeros_like(u.slope)), cols, block, nb)
+        plain = replace(u.sampled(), slope=np.zeros_like(u.slope))
+        by_samples = _constant_blocks(plain, cols, block, nb)
         fast = _constant_blocks(u, cols, block, nb)
         assert not np.any(fast & ~by_samples)
         np.testing.assert_array_equal(fast, by_samples)
