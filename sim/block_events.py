@@ -51,7 +51,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from elevib.sim.block import _live_channels, _stack_plans
-from elevib.sim.block_impulses import SHIFT_MAX, _summed_rows
+from elevib.sim.block_impulses import _summed_rows
 from elevib.sim.rail_samples import read_many
 from elevib.sim.solver import SampledInput, _phi1, _phi2
 
@@ -65,6 +65,10 @@ LINE_KNOTS = 0.05
 #: Largest deviation of the samples from a fitted ``D + Re(V z^r)``, relative to their largest
 #: value, for which a rail is taken as a sine (the rounding of the samples is ~1e-15).
 SINE_FIT = 1e-12
+#: Largest ``log |a^-d|`` of an event's in-block row, ``(eps a^-d) . a^i`` masked to ``i >= d``
+#: (the products are exact to rounding whatever their size; the masked ones, ``i < d``, must
+#: stay finite: ``e^300`` times an impulse and ``|a^i| <= 1``).
+EVENT_SHIFT_MAX = 300.0
 #: Samples (spread over the record) a sine is fitted on before it is checked on all of them.
 SINE_SAMPLES = 1024
 
@@ -193,7 +197,7 @@ def event_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int, kin
     ps = q % L
     poly[:, 0] -= poly[:, 1] * ps  # c1 (i - d + 1) = c1 (i + 1) - c1 d
     shift = -lam[j] * (h * ps)[:, None]  # a^-d of each event's place d in its block
-    if np.max(shift.real, initial=0.0) > SHIFT_MAX:
+    if np.max(shift.real, initial=0.0) > EVENT_SHIFT_MAX:
         return None  # |a^-d| could overflow: the block engine's own in-block sums take them
     first = np.r_[0, np.flatnonzero(case[1:] != case[:-1]) + 1]
     dq = np.diff(np.r_[0, q])
@@ -231,38 +235,76 @@ def event_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int, kin
     es = np.zeros((case.size, w))
     es[:, : 2 * n].view(complex)[...] = eps * np.exp(shift)
     es[:, 2 * n : 2 * n + 1 + lines] = poly[:, : 1 + lines]
-    rb = np.r_[first, case.size]
     blk = q // L
-    # Rank: the events before it in its block; each case's events by rank, so that one pass
-    # a rank adds rows to distinct blocks (passes: the bounds of each case's ranks).
+    # Cases in groups of one system (and at most one sine): one product a group.  Rank: the
+    # events before it in its block; a group's events by rank, so that one pass a rank adds rows
+    # to distinct blocks (the group's rows: its cases' blocks one after the other).
+    groups = _case_groups(sys_of, inp_of, rd.is_sine, GROUP_CASES)
+    group_of, place = np.empty(Bc, np.int64), np.empty(Bc, np.int64)
+    for g, (cs, _) in enumerate(groups):
+        group_of[cs], place[cs] = g, np.arange(cs.size)
     same = np.r_[False, (blk[1:] == blk[:-1]) & (case[1:] == case[:-1])]
     at = np.arange(case.size)
     rank = at - np.maximum.accumulate(np.where(same, 0, at))
-    order = np.lexsort((rank, case))
-    es, ps, blk = es[order], ps[order], blk[order]
-    key = case[order] * (int(rank.max(initial=0)) + 1) + rank[order]
+    order = np.lexsort((rank, group_of[case]))
+    es, ps, row = es[order], ps[order], (place[case] * nb + blk)[order]
+    gk = group_of[case][order]
+    key = gk * (int(rank.max(initial=0)) + 1) + rank[order]
     cuts = np.r_[0, np.flatnonzero(key[1:] != key[:-1]) + 1, case.size]  # rank segments
-    cb = np.searchsorted(cuts, rb)  # each case's segments: cuts[cb[c]] .. cuts[cb[c + 1]]
+    eg = np.searchsorted(gk, np.arange(len(groups) + 1))  # each group's events
+    cg = np.searchsorted(cuts, eg)  # each group's segments: cuts[cg[g]] .. cuts[cg[g + 1]]
     tri = np.ascontiguousarray(np.tril(np.ones((L, L))).T)  # tri[d, i] = 1 for i >= d
-    y = np.empty((nb, L))
-    flat = y.reshape(nb * L)[start:N]
+    ybuf = np.empty((GROUP_CASES * nb, L))
     ext = np.empty((Bc, 2))
     tc = np.empty((w, L))
-    sine_case = rd.is_sine[inp_of]
-    for c in range(Bc):
-        tj = tab[sys_of[c]]
-        if sine_case[c]:  # the system's table with the sine's rows
+    for g, (cs, sine) in enumerate(groups):
+        m = cs.size
+        tj = tab[sys_of[cs[0]]]
+        if sine >= 0:  # the system's table with the sine's rows
             tc[:] = tj
-            tc[w - 2 :] = ztab[inp_of[c]]
+            tc[w - 2 :] = ztab[sine]
             tj = tc
-        np.matmul(Xa[c], tj, out=y)
-        r0, r1 = rb[c], rb[c + 1]
-        R = es[r0:r1] @ tj
-        R *= tri[ps[r0:r1]]
-        for a, b in zip(cuts[cb[c] : cb[c + 1]], cuts[cb[c] + 1 : cb[c + 1] + 1], strict=True):
-            y[blk[a:b]] += R[a - r0 : b - r0]
-        ext[c] = flat.max(), flat.min()
+        y = ybuf[: m * nb]
+        if cs[-1] - cs[0] == m - 1:  # consecutive cases (sorted): a view, no copy
+            np.matmul(Xa[cs[0] : cs[-1] + 1].reshape(m * nb, w), tj, out=y)
+        else:
+            np.matmul(Xa[cs].reshape(m * nb, w), tj, out=y)
+        e0, e1 = eg[g], eg[g + 1]
+        R = es[e0:e1] @ tj
+        R *= tri[ps[e0:e1]]
+        for a, b in zip(cuts[cg[g] : cg[g + 1]], cuts[cg[g] + 1 : cg[g + 1] + 1], strict=True):
+            y[row[a:b]] += R[a - e0 : b - e0]
+        samples = y.reshape(m, nb * L)[:, start:N]
+        ext[cs, 0], ext[cs, 1] = samples.max(axis=1), samples.min(axis=1)
     return ext
+
+
+#: Cases of one system whose samples are formed in one product (their blocks one after the
+#: other, ``GROUP_CASES * N`` samples at most: 20 MB for 20 s at 1 kHz).
+GROUP_CASES = 16
+
+
+def _case_groups(sys_of, inp_of, is_sine, most: int) -> list[tuple[np.ndarray, int]]:
+    """The cases by system, at most ``most`` a group: the cases of a system whose input is not a
+    sine with those of its first sine input, each other sine input's apart (a group's table has
+    one sine's rows).  Each group: its cases (sorted) and its sine input (or -1)."""
+    order = np.lexsort((inp_of, sys_of))
+    bounds = np.r_[0, np.flatnonzero(np.diff(sys_of[order])) + 1, order.size]
+    out = []
+    for a, b in zip(bounds[:-1], bounds[1:], strict=True):
+        cs = order[a:b]
+        sines = is_sine[inp_of[cs]]
+        parts = []
+        kinds = np.unique(inp_of[cs][sines])
+        plain = cs[~sines]
+        if kinds.size:
+            parts.append((np.sort(np.concatenate((plain, cs[inp_of[cs] == kinds[0]]))), kinds[0]))
+            parts += [(cs[inp_of[cs] == k], k) for k in kinds[1:]]
+        else:
+            parts.append((plain, -1))
+        for p, k in parts:
+            out += [(p[i : i + most], int(k)) for i in range(0, p.size, most)]
+    return out
 
 
 def _carries(Xa, E, case, q, j, lam, h: float, L: int, nb: int, Bs: int) -> None:

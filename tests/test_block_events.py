@@ -199,7 +199,7 @@ def test_step_changes_hold_every_change_of_the_rail(ex):
         assert set(changed) <= set(q)
 
 
-@pytest.mark.parametrize("limit", ["NEAR_ONE", "SHIFT_MAX"])
+@pytest.mark.parametrize("limit", ["NEAR_ONE", "EVENT_SHIFT_MAX"])
 def test_refused_cases_go_to_the_block_products(monkeypatch, limit):
     """Where the events are refused (a mode near a = 1, or a^-d that could overflow), the same
     extremes come from the block products."""
