@@ -218,7 +218,10 @@ def event_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int, kin
         c1 = rd.before[:, 1:, 1].reshape(n_in * (nb - 1), -1) @ K.T
         Xa[:, 1:, 2 * n + 1] = c1.reshape(n_in, nb - 1, Bs)[inp_of, :, sys_of]
     # [Re a^i; -Im a^i; 1; i + 1] of each system; [Re z^i; -Im z^i] of each sine, a case.
-    pw = np.exp(lam[..., None] * (h * np.arange(L)))  # (Bs, n, L)
+    pw = np.empty((Bs, n, L), complex)
+    pw[..., 0] = 1.0
+    pw[..., 1:] = np.exp(lam * h)[..., None]
+    np.cumprod(pw, axis=2, out=pw)  # a^i, i = 0 .. L - 1 (L products: to ~L ulps)
     tab = np.zeros((Bs, w, L))
     tab[:, : 2 * n].reshape(Bs, n, 2, L)[:, :, 0] = pw.real
     tab[:, : 2 * n].reshape(Bs, n, 2, L)[:, :, 1] = -pw.imag
@@ -288,22 +291,26 @@ def _case_groups(sys_of, inp_of, is_sine, most: int) -> list[tuple[np.ndarray, i
     """The cases by system, at most ``most`` a group: the cases of a system whose input is not a
     sine with those of its first sine input, each other sine input's apart (a group's table has
     one sine's rows).  Each group: its cases (sorted) and its sine input (or -1)."""
-    order = np.lexsort((inp_of, sys_of))
-    bounds = np.r_[0, np.flatnonzero(np.diff(sys_of[order])) + 1, order.size]
+    sine = is_sine[inp_of]
+    nth = np.zeros(sys_of.size, np.int64)  # which of its system's sine inputs: 0 for the first
+    if sine.any():
+        pairs = np.unique(np.stack((sys_of[sine], inp_of[sine]), axis=1), axis=0)
+        first = np.r_[0, np.flatnonzero(np.diff(pairs[:, 0])) + 1]
+        rank = np.arange(len(pairs)) - np.repeat(first, np.diff(np.r_[first, len(pairs)]))
+        at = np.searchsorted(
+            pairs[:, 0] * (inp_of.max() + 1) + pairs[:, 1],
+            sys_of[sine] * (inp_of.max() + 1) + inp_of[sine],
+        )
+        nth[sine] = rank[at]
+    order = np.lexsort((np.arange(sys_of.size), nth, sys_of))
+    key = sys_of[order] * (nth.max() + 1) + nth[order]
+    bounds = np.r_[0, np.flatnonzero(np.diff(key)) + 1, order.size]
     out = []
     for a, b in zip(bounds[:-1], bounds[1:], strict=True):
         cs = order[a:b]
-        sines = is_sine[inp_of[cs]]
-        parts = []
-        kinds = np.unique(inp_of[cs][sines])
-        plain = cs[~sines]
-        if kinds.size:
-            parts.append((np.sort(np.concatenate((plain, cs[inp_of[cs] == kinds[0]]))), kinds[0]))
-            parts += [(cs[inp_of[cs] == k], k) for k in kinds[1:]]
-        else:
-            parts.append((plain, -1))
-        for p, k in parts:
-            out += [(p[i : i + most], int(k)) for i in range(0, p.size, most)]
+        k = inp_of[cs][sine[cs]]
+        k = int(k[0]) if k.size else -1
+        out += [(cs[i : i + most], k) for i in range(0, cs.size, most)]
     return out
 
 
