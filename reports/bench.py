@@ -179,6 +179,7 @@ def _sweeps() -> dict:
         best_cpu = min(best_cpu, time.process_time() - c0)
         best_per = {k: min(v, best_per.get(k, float("inf"))) for k, v in per.items()}
     from elevib.sim.block import block_flops
+    from elevib.sim.block_events import event_flops
 
     return {
         "responses": n,
@@ -188,6 +189,7 @@ def _sweeps() -> dict:
         "per_response_ms": best_wall / n * 1e3,
         "target_s": 0.3,
         "block_flops_per_response": block_flops(20001),
+        "event_flops_per_response": event_flops(20001),
         "scipy_signal_import_s": t_import,
         "time_with_import_s": best_wall + t_import,
     }
@@ -524,7 +526,9 @@ def _print_table(r: dict) -> None:
         lines.append(
             f"| sweeps of Figs. 10-14 ({w['responses']} responses) | {w['time_s']:.2f} s wall, "
             f"{w['cpu_s']:.2f} s CPU ({w['per_response_ms']:.2f} ms each; "
-            f"{w['block_flops_per_response'] / 1e6:.1f} Mflop a response by the block engine) "
+            f"{w['event_flops_per_response'] / 1e6:.2f} Mflop a response as events = "
+            f"{w['event_flops_per_response'] / (w['cpu_s'] / w['responses']) / 1e9:.1f} Gflop/s; "
+            f"{w['block_flops_per_response'] / 1e6:.1f} Mflop by the block products) "
             f"| <= {w['target_s']} s |"
         )
         per = ", ".join(f"{k} {v * 1e3:.0f} ms" for k, v in w.get("per_sweep_cpu_s", {}).items())

@@ -73,6 +73,26 @@ EVENT_SHIFT_MAX = 300.0
 SINE_SAMPLES = 1024
 
 
+def event_flops(
+    n_samples: int,
+    n_modes: int = 4,
+    lines: bool = True,
+    sines: bool = True,
+    events: int = 40,
+    block: int = 128,
+) -> int:
+    """Floating-point operations of one case of :func:`event_extremes` (the dense part).
+
+    Per sample, ``2 w`` for the product of the blocks' rows ``[X_b | c0_b | c1_b | P z^(bL)]``
+    with the table (``w = 2 n + 1``, ``+ 1`` with rails of lines, ``+ 2`` with sines) and 2 for
+    the max and min; per event, ``2 w L`` for its in-block row.  Default: the four visible modes
+    of a_h, a group with lines and sines (Fig. 14's), 40 events (a 20 s stepped rail: about 20
+    joints a shoe and their impulses).
+    """
+    w = 2 * n_modes + 1 + lines + 2 * sines
+    return int((2 * w + 2) * n_samples + 2 * w * block * events)
+
+
 def input_events(s: SampledInput, cols: np.ndarray):
     """What the rows ``cols`` of ``s`` are as events: ``("steps", q)`` for a rail of steps
     (``q``: the samples ``> 0`` where ``u+`` may change), ``("lines", g, k, gj)`` for a rail of
