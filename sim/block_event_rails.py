@@ -32,10 +32,11 @@ def input_events(s: SampledInput, cols: np.ndarray):
     ``g`` with a jump), ``("sines", D, V, z)`` for a rail of sines (each row ``D + Re(V z^r)``),
     or None.
 
-    From the builder's word where it gives it (``jumps``: the knots on the grid; an array of zero
-    strides for the slopes: a rail of steps, see :func:`sim.block._constant_blocks`), else from
-    exact comparisons of the samples (a slope changes only at a knot: it is one value a segment)
-    and, for a sine, a least-squares fit checked on every sample.
+    From the builder's word where it gives it (``jumps``: where ``u+`` and ``u-`` may differ; an
+    array of zero strides for the slopes: a rail of steps, see :func:`sim.block._constant_blocks`),
+    else from exact comparisons of the samples; the changes of slope always from the slopes (a
+    slope changes only at a knot: it is one value a segment); a sine by a least-squares fit
+    checked on every sample.
     """
     sl = s.slope
     N = s.shape[1]
@@ -45,15 +46,15 @@ def input_events(s: SampledInput, cols: np.ndarray):
     if not np.any(sl[cols]):  # u+ may change anywhere: where it does (exact comparisons)
         x = s.plus[cols]
         return "steps", np.flatnonzero(np.any(x[:, 1:] != x[:, :-1], axis=0)) + 1
-    if s.jumps is not None:
-        g = s.jumps
-    else:
-        change = np.zeros(N, bool)
-        for c in cols:  # exact: a knot on the grid is a jump or a change of slope
+    change = np.zeros(N, bool)
+    for c in cols:  # exact: a knot on the grid is a jump or a change of slope
+        change[1:] |= sl[c, 1:] != sl[c, :-1]
+        if s.jumps is None:
             change |= s.plus[c] != s.minus[c]
-            change[1:] |= sl[c, 1:] != sl[c, :-1]
-        change[0] = False
-        g = np.flatnonzero(change)
+    if s.jumps is not None:  # the builder's word for the jumps
+        change[s.jumps[(s.jumps >= 0) & (s.jumps < N)]] = True
+    change[0] = False
+    g = np.flatnonzero(change)
     if g.size + s.sub_k.size <= LINE_KNOTS * N:
         g = np.unique(g[(g > 0) & (g < N)])
         jumps = np.any(s.plus[np.ix_(cols, g)] != s.minus[np.ix_(cols, g)], axis=0)

@@ -25,7 +25,7 @@ def p():
         ("spacing", [3.3, 4.7], lambda p, v: (p.with_spacing(v), 1e-3)),
     ],
 )
-@pytest.mark.parametrize("excitation", ["sinusoidal", "pulsed"])
+@pytest.mark.parametrize("excitation", ["sinusoidal", "triangular", "stepped", "pulsed"])
 @pytest.mark.parametrize("initial_state", ["rest", "periodic"])
 def test_sweep_equals_single_cases(p, variable, values, apply, excitation, initial_state):
     s = S.replace(initial_state=initial_state)
