@@ -33,7 +33,8 @@ from elevib.sim.run import (
 )
 from elevib.sim.solver import ENGINES, time_grid
 
-#: Sweeps of at least this many points import ``scipy.signal`` for its faster ``lfilter``.
+#: Amplitude sweeps of at least this many points take ``scipy.signal``'s faster ``lfilter`` for
+#: their one recurrence (see :func:`sweep`).
 LFILTER_POINTS = 750
 #: Points whose sampled rails are built and run together in a velocity or spacing sweep (their
 #: arrays, the live rows of 20001 samples each by default, 15 MB each, stay under the mmap
@@ -427,9 +428,12 @@ def sweep(
     progress : callable, optional
         Called with the number of points done before each point is yielded.
     engine : {"auto", "lapack", "lfilter"}
-        Recurrence engine of the solver.  ``"auto"`` takes ``"lfilter"`` (about 0.8 ms faster
-        a response) when the sweep has at least :data:`LFILTER_POINTS` points, which pay for
-        the 0.6 s import of ``scipy.signal``; else ``"lapack"``.
+        Recurrence engine of the solver for the one response of an amplitude sweep whose metric
+        needs the whole record (weighted or windowed); every other sweep, and the literal metric
+        of an amplitude sweep, run on the block engine (:mod:`sim.block`, :mod:`sim.block_events`),
+        which has no such choice.  ``"auto"`` takes ``"lfilter"`` when the sweep has at least
+        :data:`LFILTER_POINTS` points, else ``"lapack"`` (by the sweep alone: the same bits in any
+        process).
     chunk : int
         Points computed together by the batched engine (:mod:`sim.batch`) before they are
         yielded; memory stays at a few records whatever the number of points.
