@@ -37,6 +37,16 @@ def input_events(s: SampledInput, cols: np.ndarray):
     else from exact comparisons of the samples; the changes of slope always from the slopes (a
     slope changes only at a knot: it is one value a segment); a sine by a least-squares fit
     checked on every sample.
+
+    Examples
+    --------
+    >>> from elevib.sim.params import load_parameters
+    >>> from elevib.sim.run import Settings, case_inputs
+    >>> p, s = load_parameters(), Settings(duration=2.0)
+    >>> rails = [case_inputs(p, ex, "unilateral", 1e-3, s)[1]
+    ...          for ex in ("stepped", "pulsed", "triangular", "sinusoidal")]
+    >>> [input_events(u, np.arange(4))[0] for u in rails]
+    ['steps', 'steps', 'lines', 'sines']
     """
     sl = s.slope
     N = s.shape[1]

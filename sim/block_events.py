@@ -79,6 +79,12 @@ def event_flops(
     the max and min; per event, ``2 w L`` for its in-block row.  Default: the four visible modes
     of a_h, a group with lines and sines (Fig. 14's), 40 events (a 20 s stepped rail: about 20
     joints a shoe and their impulses).
+
+    Examples
+    --------
+    >>> from elevib.sim.block import block_flops
+    >>> event_flops(20001), block_flops(20001)  # a 20 s response at 1 kHz
+    (642906, 3540177)
     """
     w = 2 * n_modes + 1 + lines + 2 * sines
     return int((2 * w + 2) * n_samples + 2 * w * block * events)
