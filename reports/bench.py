@@ -233,6 +233,7 @@ one, _ = best(lambda: [simulate(sys_, u, t, outputs="a_h", final_state=False, en
                        for u in inputs[:8]])
 from elevib.sim.batch import modal_plan
 from elevib.sim.block import block_flops
+from elevib.sim.block_events import event_flops
 from elevib.sim.maps import design_map
 n = modal_plan(sys_, t[1] - t[0]).n_modes
 xs, ys = np.linspace(60.0, 150.0, 31), np.linspace(250.0, 4000.0, 31)
@@ -258,7 +259,8 @@ print(json.dumps({
     "map_k2_spacing_cases_per_s": xs.size * ls.size / map2_wall,
     "map_k2_spacing_cases_per_cpu_s": xs.size * ls.size / map2_cpu,
     "block_flops_per_case": block_flops(N, n),
-    "map_gflop_s": xs.size * ys.size * block_flops(N, n) / map_wall / 1e9,
+    "map_event_flops_per_case": event_flops(N, n, lines=False, sines=False),
+    "map_gflop_s": xs.size * ys.size * event_flops(N, n, lines=False, sines=False) / map_wall / 1e9,
 }))
 """
 
@@ -271,9 +273,10 @@ def bench_batch() -> dict:
       rate is the measured one-core matrix-product rate for the same shapes;
     * recurrences (:func:`sim.batch.simulate_batch`): 32 stepped rails at different speeds (knots
       between samples), against the single-case solver on the same inputs;
-    * the map engine (:func:`sim.maps.design_map` on :func:`sim.block.block_responses`): k2 x c2
+    * the map engine (:func:`sim.maps.design_map` on :func:`sim.run.case_metrics`): k2 x c2
       (one rail, 961 systems) and k2 x spacing (31 rails x 31 systems), 31 x 31, 20 s at 1 kHz;
-      flops a case :func:`sim.block.block_flops`.
+      flops a case :func:`sim.block_events.event_flops` (a stepped rail), beside
+      :func:`sim.block.block_flops` (the block products, for a rail that is not events).
     """
     import json
 
@@ -551,11 +554,12 @@ def _print_table(r: dict) -> None:
             f"{b['single_case_solver_cases_per_s']:.0f} cases/s | |"
         )
         lines.append(
-            f"| map engine (block GEMMs), {b['map_cases']} cases, one core | k2 x c2: "
-            f"{b['map_k2_c2_cases_per_s']:.0f} cases/s ({b['map_k2_c2_cases_per_cpu_s']:.0f} "
-            f"per CPU-s, {b['map_gflop_s']:.1f} Gflop/s); k2 x spacing: "
-            f"{b['map_k2_spacing_cases_per_s']:.0f} cases/s; "
-            f"{b['block_flops_per_case'] / 1e6:.1f} Mflop a case | |"
+            f"| map engine (block engine, a stepped rail as events), {b['map_cases']} cases, one "
+            f"core | k2 x c2: {b['map_k2_c2_cases_per_s']:.0f} cases/s "
+            f"({b['map_k2_c2_cases_per_cpu_s']:.0f} per CPU-s, {b['map_gflop_s']:.1f} Gflop/s of "
+            f"{b['map_event_flops_per_case'] / 1e6:.2f} Mflop a case; "
+            f"{b['block_flops_per_case'] / 1e6:.1f} by the block products); k2 x spacing "
+            f"(a rail a spacing): {b['map_k2_spacing_cases_per_s']:.0f} cases/s | |"
         )
     if "hertz" in r:
         h = r["hertz"]

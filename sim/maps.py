@@ -2,8 +2,9 @@
 
 A map varies two of the sweep variables (:data:`sim.sweep.VARIABLES`) or the shoe damping
 ``c2`` on a grid, the rest of the case fixed, and computes the metric of every grid point with
-:func:`sim.block.block_responses` (points that share a rail input are run together against their
-systems).  What it says is read by the rules of :mod:`sim.curves`, extended to two dimensions:
+:func:`sim.run.case_metrics` on the block engine (points that share a rail input are run
+together against their systems; the literal metric from its extremes, no records made).
+What it says is read by the rules of :mod:`sim.curves`, extended to two dimensions:
 
 - the *region under the limit*: the grid points whose metric is at most the GB/T 10058 limit;
 - *optima* (:func:`optima_2d`): grid points that are lower (or higher) than their up to eight
@@ -37,11 +38,11 @@ from elevib.sim.run import (
     ResolutionWarning,
     Settings,
     case_inputs,
+    case_metrics,
     case_system,
     check_budget,
     check_case,
     initial_state,
-    metric,
     resolution_check,
 )
 from elevib.sim.solver import time_grid
@@ -177,7 +178,7 @@ def design_map(
     settings : Settings, optional
         Record and metric choices.
     """
-    from elevib.sim.block import block_responses, fill_modal_forms
+    from elevib.sim.block import fill_modal_forms
 
     xs = np.asarray(xs, dtype=float)
     ys = np.asarray(ys, dtype=float)
@@ -241,9 +242,6 @@ def design_map(
                 seen.add(msg)
                 warnings.warn(msg, ResolutionWarning, stacklevel=2)
 
-    def rows(yy: np.ndarray) -> np.ndarray:
-        return np.array([metric(r, settings) for r in yy])
-
     z = np.full((ys.size, xs.size), np.nan)
     if len(groups) > 1 and len(groups) * 4 > xs.size * ys.size:
         # Rails of (nearly) every point differ: one call with a rail and a system per case.
@@ -252,12 +250,12 @@ def design_map(
     else:  # one call per rail, against the systems that share it
         calls = [(group, rails[key][2]) for key, group in groups.items()]
     for group, sampled in calls:
-        m = block_responses(
+        m = case_metrics(
             [systems[k] for _, _, k, _ in group],
             sampled,
             t,
-            x0=np.array([x0 for *_, x0 in group]),
-            reduce=rows,
+            np.array([x0 for *_, x0 in group]),
+            settings,
         )
         for (i, j, _, _), v in zip(group, m, strict=True):
             z[i, j] = v

@@ -418,6 +418,46 @@ def metric(signal: np.ndarray, settings: Settings) -> float:
         ) from None
 
 
+def case_metrics(systems, inputs, t: np.ndarray, x0, settings: Settings, cross: bool = False):
+    """:func:`metric` of each case of :func:`sim.block.block_responses` (the same systems,
+    inputs, initial states ``x0`` and ``cross``); the literal one (max - min) from the engine's
+    extremes, taken where it forms the responses (no ``(B, N)`` array is made).
+
+    Examples
+    --------
+    >>> from elevib.sim.params import load_parameters
+    >>> from elevib.sim.solver import simulate, time_grid
+    >>> p, s = load_parameters(), Settings(duration=2.0)
+    >>> t = time_grid(2.0, 1000.0)
+    >>> systems = [case_system(p.replace(k2=k), s) for k in (6e4, 1.5e5)]
+    >>> _, u = case_inputs(p, "stepped", "unilateral", 1e-3, s)
+    >>> m = case_metrics(systems, u, t, None, s)
+    >>> y = simulate(systems[1], u, t, outputs="a_h").y[0]
+    >>> bool(abs(m[1] - metric(y, s)) <= 1e-9 * m[1])
+    True
+    """
+    from elevib.sim.block import block_responses
+
+    start = int(round(settings.skip * settings.fs))
+    kw = {"x0": x0, "cross": cross}
+    if settings.metric == "literal" and settings.weighting == "none" and start < t.size:
+        ext = block_responses(systems, inputs, t, extremes=start, **kw)
+        ptp = ext[:, 0] - ext[:, 1]  # peak_to_peak_literal of each case
+        if np.all(np.isfinite(ptp)):  # else a case holds a nan or an inf: metric() says so
+            return ptp
+    return block_responses(systems, inputs, t, reduce=lambda y: metric_rows(y, settings), **kw)
+
+
+def metric_rows(y: np.ndarray, settings: Settings) -> np.ndarray:
+    """:func:`metric` of every row of ``y``; the literal one (max - min) for all rows at once."""
+    if settings.metric == "literal" and settings.weighting == "none":
+        a = y[:, int(round(settings.skip * settings.fs)) :]
+        ptp = np.max(a, axis=1) - np.min(a, axis=1)  # peak_to_peak_literal of each row
+        if np.all(np.isfinite(ptp)):  # else a row holds a nan or an inf: metric() says so
+            return ptp
+    return np.array([metric(r, settings) for r in y])
+
+
 def peak_to_peak(
     params: Parameters,
     excitation: str = "stepped",

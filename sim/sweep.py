@@ -22,12 +22,13 @@ from elevib.sim.run import (
     ResolutionWarning,
     Settings,
     case_inputs,
+    case_metrics,
     case_system,
     case_systems,
     check_budget,
     check_case,
     initial_state,
-    metric,
+    metric_rows,
     resolution_check,
     start_states,
 )
@@ -150,7 +151,7 @@ def _metrics(
                 x0 += [initial_state(sy, u, p, ex, settings) for p, sy in pairs]
             else:  # initial_state's start_state, all the systems stacked
                 x0 += list(start_states(systems, np.asarray(u.right)[:, 0], settings))
-        m = _block_metrics(systems, sampled, t, np.array(x0), settings, cross=True)
+        m = case_metrics(systems, sampled, t, np.array(x0), settings, cross=True)
         return m.reshape(len(excitations), len(values))
     return np.stack(
         [
@@ -183,7 +184,7 @@ def _metrics_one(
     t = time_grid(settings.duration, settings.fs)
 
     def rows(y: np.ndarray) -> np.ndarray:
-        return _metric_rows(y, settings)
+        return metric_rows(y, settings)
 
     scale = VARIABLES[variable].scale
     if variable == "amplitude":
@@ -224,7 +225,7 @@ def _metrics_one(
             engine_part = shared or sys_part
         else:
             engine_part = live[0] if shared else live[i : i + RAIL_CHUNK]
-        out.append(_block_metrics(engine_part, inputs, t, x0, settings))
+        out.append(case_metrics(engine_part, inputs, t, x0, settings))
     return np.concatenate(out)
 
 
@@ -278,29 +279,6 @@ def _point_inputs(ps, systems, excitation, distribution, amplitude, settings, li
     u0 = np.zeros((len(inputs), 4))
     u0[:, rows] = read_many(inputs, np.arange(inputs[0].shape[0]), [[0]] * len(inputs)).T
     return inputs, start_states(list(systems), u0, settings), live_only
-
-
-def _block_metrics(systems, inputs, t: np.ndarray, x0: np.ndarray, settings: Settings, cross=False):
-    """:func:`metric` of each case of :func:`block_responses`; the literal one (max - min) from
-    the engine's extremes, taken where it forms the responses (no ``(B, N)`` array)."""
-    start = int(round(settings.skip * settings.fs))
-    kw = {"x0": x0, "cross": cross}
-    if settings.metric == "literal" and settings.weighting == "none" and start < t.size:
-        ext = block_responses(systems, inputs, t, extremes=start, **kw)
-        ptp = ext[:, 0] - ext[:, 1]  # peak_to_peak_literal of each case
-        if np.all(np.isfinite(ptp)):  # else a case holds a nan or an inf: metric() says so
-            return ptp
-    return block_responses(systems, inputs, t, reduce=lambda y: _metric_rows(y, settings), **kw)
-
-
-def _metric_rows(y: np.ndarray, settings: Settings) -> np.ndarray:
-    """:func:`metric` of every row of ``y``; the literal one (max - min) for all rows at once."""
-    if settings.metric == "literal" and settings.weighting == "none":
-        a = y[:, int(round(settings.skip * settings.fs)) :]
-        ptp = np.max(a, axis=1) - np.min(a, axis=1)  # peak_to_peak_literal of each row
-        if np.all(np.isfinite(ptp)):  # else a row holds a nan or an inf: metric() says so
-            return ptp
-    return np.array([metric(r, settings) for r in y])
 
 
 def _variants(params: Parameters, variable: str, values_si: list[float]) -> list[Parameters]:

@@ -133,9 +133,8 @@ def test_amplitude_sweep_equals_its_scaled_responses_exactly(p):
     ``y``, bit for bit (checked on the recurrence engine's record); the sweep takes them from the
     block engine, equal to the recurrence to rounding."""
     from elevib.sim.batch import Basis
-    from elevib.sim.run import case_inputs, case_system, initial_state
+    from elevib.sim.run import case_inputs, case_system, initial_state, metric_rows
     from elevib.sim.solver import time_grid
-    from elevib.sim.sweep import _metric_rows
 
     values = [0.3, 1.0, 2.7, 3.5]
     for ex in ("sinusoidal", "stepped"):
@@ -146,7 +145,7 @@ def test_amplitude_sweep_equals_its_scaled_responses_exactly(p):
         t = time_grid(S.duration, S.fs)
         basis = Basis.build(system, [sampled], t, x0=x0[None, :], engine="lapack")
         c = np.array(values) * 1e-3
-        want = basis.reduce(c[:, None], lambda y: _metric_rows(y, S))
+        want = basis.reduce(c[:, None], lambda y: metric_rows(y, S))
         y = basis.y[0]
         np.testing.assert_array_equal(want, c * y.max() - c * y.min())  # exact, see above
         np.testing.assert_allclose(got, want, rtol=1e-11, atol=0)
