@@ -128,7 +128,7 @@ def sample_rails_many(
     -------
     list of SampledInput
         What ``sample_input(rail_inputs(...), t)`` gives each case (to rounding), or its live
-        rows.
+        rows; for a rail of steps, :class:`StepRail` (its samples made when first read).
     """
     offsets = np.asarray(offsets, dtype=float)
     v0 = np.asarray(v0, dtype=float)
@@ -158,7 +158,7 @@ def sample_rails_many(
     on_grid = inside & (np.abs(T - t[np.clip(g, 0, N - 1)]) <= tol)
     kk = np.flatnonzero(on_grid)
     if not linear:  # a rail of steps: its samples made only where they are read
-        return _step_rails(T, case_of, L, R, seg, start, kk, g, t, n, n_rows, live, lk)
+        return _step_rails(T, case_of, L, R, seg, start, kk, g, t, n, n_rows, live)
     plus = np.empty((n, n_rows, N))  # the live rows are all written below, the others are zero
     plus[:, signs == 0.0] = 0.0
     if linear:
@@ -225,7 +225,7 @@ def _sub_intervals(T, case_of, L, R, on_grid, t, n, plus_at, minus_at):
     )
 
 
-def _step_rails(T, case_of, L, R, seg, start, kk, g, t, n, n_rows, live, lk) -> list[StepRail]:
+def _step_rails(T, case_of, L, R, seg, start, kk, g, t, n, n_rows, live) -> list[StepRail]:
     """The inputs of :func:`sample_rails_many` for a rail of steps, as :class:`StepRail`: the
     segments' values and the knots on the grid, kept flat for all the cases."""
     N = t.size

@@ -81,3 +81,33 @@ def test_sweep_points_of_fig13(excitation):
         ref = case_inputs(p, excitation, "unilateral", 1e-3, s)[1]
         assert ref.sub_k.size > 0  # knots between samples: the sub-intervals are compared
         _assert_same(g, ref, 1e-3)
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    excitation=st.sampled_from(["stepped", "pulsed"]),
+    velocities=st.lists(st.floats(0.5, 6.0), min_size=1, max_size=4),
+    seed=st.integers(0, 2**32 - 1),
+)
+def test_a_rail_of_steps_read_at_samples_equals_its_samples(excitation, velocities, seed):
+    """A StepRail read at given samples (``at``, and ``read_many`` for the cases of one call)
+    gives its samples bit for bit, and reading them makes no samples."""
+    from elevib.sim.rail_samples import StepRail, read_many
+
+    s = Settings(duration=1.0, fs=400.0)
+    rails = _many([P.replace(v0=v) for v in velocities], excitation, "parallel", 1e-3, s)
+    assert all(isinstance(u, StepRail) for u in rails)
+    rng = np.random.default_rng(seed)
+    rows = np.arange(4)
+    picks = {side: [rng.integers(0, u.shape[1], 30) for u in rails] for side in ("plus", "minus")}
+    got = {side: read_many(rails, rows, q, side) for side, q in picks.items()}
+    one = {
+        side: [u.at(rows, k, side) for u, k in zip(rails, q, strict=True)]
+        for side, q in picks.items()
+    }
+    assert not any("plus" in u.__dict__ or "minus" in u.__dict__ for u in rails)  # none made
+    for side, q in picks.items():
+        full = [getattr(u, side)[:, k] for u, k in zip(rails, q, strict=True)]
+        np.testing.assert_array_equal(got[side], np.concatenate(full, axis=1))  # the same values
+        for a, b in zip(one[side], full, strict=True):
+            np.testing.assert_array_equal(a, b)
