@@ -111,3 +111,20 @@ def test_a_rail_of_steps_read_at_samples_equals_its_samples(excitation, velociti
         np.testing.assert_array_equal(got[side], np.concatenate(full, axis=1))  # the same values
         for a, b in zip(one[side], full, strict=True):
             np.testing.assert_array_equal(a, b)
+
+
+def test_a_stepped_sweep_makes_no_samples_of_its_rails(monkeypatch):
+    """The velocity and spacing sweeps of a rail of steps read their rails at a few samples
+    only (sim.block_events): no StepRail makes its samples (what keeps those sweeps fast)."""
+    from elevib.sim.rail_samples import StepRail
+    from elevib.sim.sweep import sweep_array
+
+    made = []
+    real = StepRail._made
+    monkeypatch.setattr(StepRail, "_made", lambda self, side: made.append(side) or real(self, side))
+    s = Settings(duration=2.0)
+    for variable, values in (("velocity", [2.0, 3.3, 4.1]), ("spacing", [3.2, 3.9, 4.6])):
+        for ex in ("stepped", "pulsed"):
+            got = sweep_array(variable, values, excitation=ex, params=P, settings=s)
+            assert np.all(np.isfinite(got)) and np.all(got > 0)
+    assert made == []
