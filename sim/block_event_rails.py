@@ -197,11 +197,12 @@ class _Read:
         for k in np.flatnonzero(is_sine):
             _, D[k], V[k], z[k] = kinds[k]
         before = np.zeros((n_in, nb, 3, C))  # zero before block 0: u+_0 is a change at q = 0
-        u_end = vp[:, _spans(off[:, 6], sizes[:, 6])[1]].reshape(C, n_in, -1).transpose(1, 2, 0)
+        u_end = vp[:, _spans(off[:, 6], sizes[:, 6])[1]].reshape(C, n_in, ends.size)
+        u_end = u_end.transpose(1, 2, 0)
         before[:, 1:, 0] = u_end
         before[is_sine, 1:, 0] = D[is_sine, None, :]
         if is_line.any():
-            u_pre = vp[:, _spans(off[:, 7], sizes[:, 7])[1]].reshape(C, n_in, -1)
+            u_pre = vp[:, _spans(off[:, 7], sizes[:, 7])[1]].reshape(C, n_in, ends.size)
             before[is_line, 1:, 1] = (u_end - u_pre.transpose(1, 2, 0))[is_line]
         sub = {  # the sub-intervals of the cut intervals, flat
             "input": np.repeat(np.arange(n_in), [s.sub_k.size for s in inputs]),

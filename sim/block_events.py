@@ -170,10 +170,11 @@ def _polynomials(Xa, rd, terms, E_feed, inp_of, sys_of, n: int, lines: bool) -> 
     n_in, nb = rd.before.shape[:2]
     Bs = terms["K"].shape[0]
     weights = np.stack((terms["K"], terms["K2"], E_feed), axis=1).reshape(Bs, -1)
-    c0 = rd.before[:, 1:].reshape(n_in * (nb - 1), -1) @ weights.T  # of u+, delta, u'
+    c0 = rd.before[:, 1:].reshape(n_in * (nb - 1), weights.shape[1]) @ weights.T  # u+, delta, u'
     Xa[:, 1:, 2 * n] = c0.reshape(n_in, nb - 1, Bs)[inp_of, :, sys_of]
     if lines:
-        c1 = rd.before[:, 1:, 1].reshape(n_in * (nb - 1), -1) @ terms["K"].T
+        C = terms["K"].shape[1]
+        c1 = rd.before[:, 1:, 1].reshape(n_in * (nb - 1), C) @ terms["K"].T
         Xa[:, 1:, 2 * n + 1] = c1.reshape(n_in, nb - 1, Bs)[inp_of, :, sys_of]
 
 
@@ -297,8 +298,10 @@ def _carries(Xa, E, case, q, j, lam, h: float, L: int, nb: int, Bs: int) -> None
     np.cumprod(table, axis=1, out=table)  # aL^k, k = 0 .. nb - 1
     Ge = E * np.exp(lam[j] * (h * (s_blk * L - q))[:, None])
     np.multiply(
-        np.take(Ge, ev, axis=0).reshape(-1, nb - 1, n),
-        np.take(table.reshape(Bs * nb, n), j[ev] * nb + lag, axis=0).reshape(-1, nb - 1, n),
+        np.take(Ge, ev, axis=0).reshape(Xa.shape[0], nb - 1, n),
+        np.take(table.reshape(Bs * nb, n), j[ev] * nb + lag, axis=0).reshape(
+            Xa.shape[0], nb - 1, n
+        ),
         out=Xa[:, 1:, : 2 * n].view(complex),
     )
 

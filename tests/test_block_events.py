@@ -246,3 +246,20 @@ def test_event_states_follow_the_recurrence(counts, rows, seed):
     finally:
         bs.SCAN_ROWS = saved
     np.testing.assert_array_equal(got, want)
+
+
+@pytest.mark.parametrize("samples", [9, 51, 128, 129, 257])
+@pytest.mark.parametrize("ex", ["sinusoidal", "triangular", "stepped", "pulsed"])
+def test_records_of_one_block_or_about(samples, ex):
+    """Records shorter than a block of the events (128 samples), of one block, and one sample
+    more: the extremes of the full responses (no carried block, or one)."""
+    s = Settings(duration=(samples - 1) / 1000.0, fs=1000.0)
+    t = time_grid(s.duration, s.fs)
+    assert t.size == samples
+    systems = [case_system(P, s), case_system(P.replace(k2=1.2e5), s)]
+    u = case_inputs(P, ex, "unilateral", 1e-3, s)[1]
+    got = block_responses(systems, [u], t, extremes=0, cross=True)
+    full = block_responses(systems, [u], t, cross=True)
+    scale = np.max(np.abs(full), axis=1, keepdims=True) + 1e-3
+    want = np.stack((full.max(axis=1), full.min(axis=1)), axis=1)
+    assert np.all(np.abs(got - want) <= 1e-12 * scale)
