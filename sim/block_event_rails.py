@@ -107,18 +107,24 @@ def _sine(u: np.ndarray):
     return "sines", p[0], p[1] - 1j * p[2], complex(np.exp(1j * theta))
 
 
-def _sine_response(rd, k: int, kappa, h0, a):
-    """``P`` (b,) and ``eps`` (b, n) of the sine of input ``k`` for systems ``kappa`` (b, n, C),
-    ``h0`` (b, C), ``a`` (b, n) (see the module docstring)."""
-    w = 1.0 / rd.z[k]
-    V = rd.V[k]  # (C,)
+def sine_terms(rd, inp_of, sys_of, terms) -> tuple[np.ndarray, np.ndarray]:
+    """``P`` (Bc,) and ``eps`` (Bc, n) of each case whose input is a sine (zero for the others;
+    see :mod:`sim.block_events`): ``P = sum_c V_c H_c`` and ``eps_m = -(1/2) sum_c (V_c A1_m +
+    conj(V_c) A2_m)``, ``A1 = kappa w / (1 - a w)``, ``A2 = kappa conj(w) / (1 - a conj(w))``."""
+    kappa, h0, a = terms["kappa"][sys_of], terms["h0"][sys_of], terms["a"][sys_of]
+    P = np.zeros(sys_of.size, complex)
+    eps = np.zeros(a.shape, complex)
+    mine = rd.is_sine[inp_of]
+    kappa, h0, a = kappa[mine], h0[mine], a[mine]
+    w = (1.0 / rd.z[inp_of[mine]])[:, None, None]
+    V = rd.V[inp_of[mine]]  # (cases, C)
     seen = kappa != 0.0  # padded modes: no term
     A1 = np.where(seen, kappa * w / np.where(seen, 1.0 - a[..., None] * w, 1.0), 0.0)
     wc = np.conj(w)
     A2 = np.where(seen, kappa * wc / np.where(seen, 1.0 - a[..., None] * wc, 1.0), 0.0)
-    H = h0 + 0.5 * (A1 + np.conj(A2)).sum(axis=1)  # (b, C)
-    P = H @ V
-    eps = -0.5 * (A1 @ V + A2 @ np.conj(V))  # (b, n)
+    H = h0 + 0.5 * (A1 + np.conj(A2)).sum(axis=1)  # (cases, C)
+    P[mine] = np.einsum("bc,bc->b", H, V)
+    eps[mine] = -0.5 * (np.einsum("bmc,bc->bm", A1, V) + np.einsum("bmc,bc->bm", A2, np.conj(V)))
     return P, eps
 
 
@@ -177,7 +183,6 @@ class _Read:
                 for a, b, c in zip(jq, chg, ks, strict=True)
             ]
         )
-        at = cols[:, None] * N  # flat index of sample 0 of each live row
         plus_at = [
             np.hstack((0, jq[k], p, p - 1, np.maximum(p - 2, 0), ks[k], ends, ends - 1))
             for k, p in enumerate(chg)
@@ -185,10 +190,10 @@ class _Read:
         vp = read_many(inputs, cols, plus_at)  # (C, sum of the sizes)
         minus_at = [np.concatenate((a, b + 1)) for a, b in zip(jq, ks, strict=True)]
         vm = read_many(inputs, cols, minus_at, "minus")
-        vs = []
-        for k in np.flatnonzero(is_line):
-            sidx = np.concatenate((slo[k], slo[k] - 1, [0], ends))
-            vs.append(np.ascontiguousarray(inputs[k].slope).take(at + sidx))
+        vs = [
+            inputs[k].at(cols, np.concatenate((slo[k], slo[k] - 1, [0], ends)), "slope")
+            for k in np.flatnonzero(is_line)
+        ]
         off = (np.cumsum(sizes.ravel()) - sizes.ravel()).reshape(sizes.shape)
         moff = np.cumsum(np.r_[0, sizes[:, 1] + sizes[:, 5]])[:-1]
         D = np.zeros((n_in, C))
@@ -259,7 +264,7 @@ def _line_changes(kind) -> tuple[np.ndarray, np.ndarray]:
     return gam, np.unique(np.concatenate((g, k + 1)))
 
 
-def _events(t, rd: _Read, sp, sys_of, inp_of, cols, x0, terms):
+def _events(t, rd: _Read, sp, sys_of, inp_of, cols, x0, terms, sine_eps=None):
     """Every event of every case, flat: case, sample ``q``, modal impulse ``eps`` (n) and the
     polynomial part it starts ``(c0, c1)`` (``c0 + c1 (i - d + 1)`` from its place ``d`` on, d
     not yet taken off).
@@ -289,18 +294,9 @@ def _events(t, rd: _Read, sp, sys_of, inp_of, cols, x0, terms):
         _slope_events(add, rd, sp, cols)
     if any(x.size for x in rd.ks):
         _cut_events(add, t, rd, sp, cols)
-    if rd.is_sine.any():
-        kappa, h0, a = terms["kappa"], terms["h0"], terms["a"]
-        ri = np.flatnonzero(rd.is_sine)
-
-        def sine(row, case, j):
-            eps = np.empty((case.size, kappa.shape[1]), complex)
-            for k in np.unique(ri[row]):
-                at = ri[row] == k
-                eps[at] = _sine_response(rd, k, kappa[j[at]], h0[j[at]], a[j[at]])[1]
-            return eps, None, None
-
-        add(ri, np.zeros(ri.size, np.int64), sine)
+    if sine_eps is not None:  # the sines' impulses at q = 0 (sine_terms)
+        c = np.flatnonzero(rd.is_sine[inp_of])
+        out.append((c, np.zeros(c.size, np.int64), sine_eps[c], np.zeros((c.size, 2))))
     if x0 is not None:  # the initial state, at q = 0
         c = np.arange(sys_of.size)
         eps = sp["Cm"][sys_of] * np.einsum("bmk,bk->bm", sp["W"][sys_of], x0)

@@ -49,7 +49,7 @@ from __future__ import annotations
 import numpy as np
 
 from elevib.sim.block import _live_channels, _stack_plans
-from elevib.sim.block_event_rails import _events, _Read, _sine_response, input_events
+from elevib.sim.block_event_rails import _events, _Read, input_events, sine_terms
 from elevib.sim.block_impulses import _summed_rows
 
 __all__ = ["event_extremes", "event_flops", "input_events"]
@@ -134,7 +134,8 @@ def event_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int, kin
     if terms is None:
         return None
     rd = _Read.of(inputs, cols, kinds, L, N)
-    case, q, eps, poly = _events(t, rd, sp, sys_of, inp_of, cols, x0, terms)
+    P, sine_eps = sine_terms(rd, inp_of, sys_of, terms) if sines else (None, None)
+    case, q, eps, poly = _events(t, rd, sp, sys_of, inp_of, cols, x0, terms, sine_eps)
     # The events of each case summed by sample, sorted by case then sample.
     key, eps = _summed_rows(case * N + q, eps)
     poly = _summed_rows(case * N + q, poly)[1]  # the same keys, the same order
@@ -156,7 +157,7 @@ def event_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int, kin
     _polynomials(Xa, rd, terms, sp["e"][:, cols], inp_of, sys_of, n, lines)
     tab, ztab = _tables(lam, h, L, w, lines, rd)
     if sines:
-        Xa[..., w - 2 :].view(complex)[..., 0] = _steady(rd, inp_of, sys_of, terms, nb, L)
+        Xa[..., w - 2 :].view(complex)[..., 0] = _steady(P, rd.z, inp_of, nb, L)
     # Each event's in-block row: Re((eps a^-d) . a^i) + c0 + c1 (i + 1), from i = d on.
     es = np.zeros((case.size, w))
     es[:, : 2 * n].view(complex)[...] = eps * np.exp(shift)
@@ -306,16 +307,10 @@ def _carries(Xa, E, case, q, j, lam, h: float, L: int, nb: int, Bs: int) -> None
     )
 
 
-def _steady(rd, inp_of, sys_of, terms, nb: int, L: int) -> np.ndarray:
-    """``P z^(bL)`` (Bc, nb) of each case (zero for a case whose input is not a sine)."""
-    kappa, h0, a = terms["kappa"], terms["h0"], terms["a"]
-    out = np.zeros((sys_of.size, nb), complex)
-    for k in np.flatnonzero(rd.is_sine):
-        mine = np.flatnonzero(inp_of == k)
-        js = sys_of[mine]
-        P, _ = _sine_response(rd, k, kappa[js], h0[js], a[js])
-        out[mine] = P[:, None] * (rd.z[k] ** (L * np.arange(nb)))[None, :]
-    return out
+def _steady(P: np.ndarray, z: np.ndarray, inp_of: np.ndarray, nb: int, L: int) -> np.ndarray:
+    """``P z^(bL)`` (Bc, nb) of each case (``P``: zero for a case whose input is not a sine;
+    ``z``: each input's, the powers once an input)."""
+    return P[:, None] * (z[:, None] ** (L * np.arange(nb)))[inp_of]
 
 
 #: Rows (events times cases) of the padded arrays of one pass of :func:`_event_states`.

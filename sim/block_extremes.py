@@ -33,7 +33,7 @@ def block_extremes(plans, u_list, one_s, one_u, cross, t, x0, block, chunk, star
     """The extremes ``(B, 2)`` of :func:`sim.block.block_responses`, from its plans and inputs
     (one of each, or one a case; ``cross``: every plan with every input, input-major).
 
-    The cases whose input is a rail of steps or lines go to
+    The cases whose input is a rail of steps, lines or sines go to
     :func:`sim.block_events.event_extremes` (as events: no products of the input's blocks),
     the others to :func:`_chunk_extremes`.
     """
@@ -54,9 +54,11 @@ def block_extremes(plans, u_list, one_s, one_u, cross, t, x0, block, chunk, star
     done = np.zeros(B, bool)
     events = np.flatnonzero(np.array([k is not None for k in kinds])[inp_idx])
     for i in range(0, events.size, EVENT_CASES):
-        idx = events[i : i + EVENT_CASES]
-        got = _extremes(plans, u_list, sys_idx, inp_idx, [idx], t, x0, EVENT_BLOCK, start, kinds)
-        if got is not None:
+        idx, args, uis = _group(
+            plans, u_list, sys_idx, inp_idx, events[i : i + EVENT_CASES], t, x0, EVENT_BLOCK, start
+        )
+        got = event_extremes(*args, [kinds[k] for k in uis])
+        if got is not None:  # else refused: left to the block products below
             ext[idx], done[idx] = got, True
     rest = np.flatnonzero(~done)
     if rest.size == 0:
@@ -207,34 +209,34 @@ def _chunk_extremes(plans, inputs, sys_of, inp_of, t, x0, L: int, start: int) ->
     return ext
 
 
-def _extremes(plans, inputs, sys_idx, inp_idx, groups, t, x0, L, start, kinds=None):
+def _group(plans, inputs, sys_idx, inp_idx, idx, t, x0, L: int, start: int):
+    """The cases ``idx`` sorted by input, and the arguments of :func:`_chunk_extremes` (and of
+    :func:`sim.block_events.event_extremes`) for them: their distinct plans and inputs, each
+    case's indices into those, its start state; and the inputs' indices."""
+    idx = idx[np.argsort(inp_idx[idx], kind="stable")]
+    ups, sys_of = np.unique(sys_idx[idx], return_inverse=True)
+    uis, inp_of = np.unique(inp_idx[idx], return_inverse=True)
+    args = (
+        [plans[i] for i in ups],
+        [inputs[i] for i in uis],
+        sys_of,
+        inp_of,
+        t,
+        None if x0 is None else x0[idx],
+        L,
+        start,
+    )
+    return idx, args, uis
+
+
+def _extremes(plans, inputs, sys_idx, inp_idx, groups, t, x0, L, start) -> np.ndarray:
     """:func:`_chunk_extremes` of the cases ``(plans[sys_idx[c]], inputs[inp_idx[c]])``, a
-    group of case indices at a time (each group's cases sorted by input); with ``kinds`` (the
-    inputs' :func:`input_events`), :func:`event_extremes` instead, or None if it refuses.
-    Rows of cases in no group are left unset."""
+    group of case indices at a time.  Rows of cases in no group are left unset."""
     ext = np.empty((sys_idx.size, 2))
     for idx in groups:
-        idx = idx[np.argsort(inp_idx[idx], kind="stable")]
-        ups, sys_of = np.unique(sys_idx[idx], return_inverse=True)
-        uis, inp_of = np.unique(inp_idx[idx], return_inverse=True)
-        args = (
-            [plans[i] for i in ups],
-            [inputs[i] for i in uis],
-            sys_of,
-            inp_of,
-            t,
-            None if x0 is None else x0[idx],
-            L,
-            start,
-        )
-        if kinds is None:
-            ext[idx] = _chunk_extremes(*args)
-            continue
-        got = event_extremes(*args, [kinds[i] for i in uis])
-        if got is None:
-            return None
-        ext[idx] = got
-    return ext if kinds is None else ext[np.concatenate(groups)]
+        idx, args, _ = _group(plans, inputs, sys_idx, inp_idx, idx, t, x0, L, start)
+        ext[idx] = _chunk_extremes(*args)
+    return ext
 
 
 def _scan_in_place(aL: np.ndarray, Z: np.ndarray) -> None:

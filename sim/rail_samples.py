@@ -299,12 +299,17 @@ class _StepKnots:
 
 
 def read_many(inputs, rows: np.ndarray, samples: list, side: str = "plus") -> np.ndarray:
-    """``u+`` (or ``u-``) of the channels ``rows`` of each input at its ``samples`` (a list, an
-    array an input), side by side: (rows, sum of the sizes).  The :class:`StepRail` of one
-    :func:`sample_rails_many` call in one gather, without their samples."""
+    """``u+`` (or ``u-``, or the slope: ``side``) of the channels ``rows`` of each input at its
+    ``samples`` (a list, an array an input), side by side: (rows, sum of the sizes).  The
+    :class:`StepRail` of one :func:`sample_rails_many` call in one gather, without their
+    samples."""
     rows = np.asarray(rows)
     knots = getattr(inputs[0], "_knots", None) if inputs else None
-    if knots is None or any(getattr(u, "_knots", None) is not knots for u in inputs):
+    if (
+        side == "slope"
+        or knots is None
+        or any(getattr(u, "_knots", None) is not knots for u in inputs)
+    ):
         return np.concatenate(
             [u.at(rows, q, side) for u, q in zip(inputs, samples, strict=True)], 1
         )
@@ -374,5 +379,7 @@ class StepRail(SampledInput):
 
     def at(self, rows, samples, side: str = "plus") -> np.ndarray:
         samples = np.asarray(samples, dtype=np.int64)
+        if side == "slope":  # a rail of steps: every slope zero
+            return np.zeros((np.size(rows), samples.size))
         got = self._knots.values(np.full(samples.size, self._i), samples, side)
         return got[np.asarray(rows)]

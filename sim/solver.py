@@ -166,9 +166,9 @@ class SampledInput:
         return self.plus.shape
 
     def at(self, rows: np.ndarray, samples: np.ndarray, side: str = "plus") -> np.ndarray:
-        """``u+`` (``side="plus"``) or ``u-`` of the channels ``rows`` at ``samples``:
-        (rows, samples)."""
-        a = np.ascontiguousarray(self.plus if side == "plus" else self.minus)
+        """``u+`` (``side="plus"``), ``u-`` (``"minus"``) or the slope (``"slope"``) of the
+        channels ``rows`` at ``samples``: (rows, samples)."""
+        a = np.ascontiguousarray(getattr(self, side))
         return a.take(np.asarray(rows)[:, None] * a.shape[1] + np.asarray(samples)[None, :])
 
     def sampled(self) -> SampledInput:

@@ -56,6 +56,23 @@ def _system(k2: float, spacing: float, feed: float = 0.0):
     return sys_
 
 
+def _assert_extremes(systems, inputs, t, start, x0=None, rtol=1e-12, solver=True):
+    """Every system with every input (cross): the events' extremes against the block engine's
+    full responses (``rtol`` of the response, floor 1e-3) and, with ``solver``, against the
+    single-case solver (1e-9)."""
+    got = block_responses(systems, inputs, t, x0=x0, extremes=start, cross=True)
+    full = block_responses(systems, inputs, t, x0=x0, cross=True)
+    scale = np.max(np.abs(full), axis=1, keepdims=True) + 1e-3
+    want = np.stack((full[:, start:].max(axis=1), full[:, start:].min(axis=1)), axis=1)
+    assert np.all(np.abs(got - want) <= rtol * scale)
+    for c in range(len(systems) * len(inputs) if solver else 0):  # input-major
+        k, j = divmod(c, len(systems))
+        y0 = None if x0 is None else x0[c]
+        y = simulate(systems[j], inputs[k], t, x0=y0, outputs="a_h").y[0]
+        assert abs(got[c, 0] - y[start:].max()) <= 1e-9 * scale[c, 0]
+        assert abs(got[c, 1] - y[start:].min()) <= 1e-9 * scale[c, 0]
+
+
 rails = st.tuples(
     st.integers(0, 2**32 - 1),  # seed
     st.integers(0, 12),  # knots
@@ -76,20 +93,11 @@ def test_events_give_the_extremes_of_the_full_responses(rail_list, cars, start, 
     responses (1e-12 of the response) and the single-case solver (1e-9)."""
     systems = [_system(*c) for c in cars]
     inputs = [sample_input(_steps(*r), T) for r in rail_list]
-    B = len(systems) * len(inputs)
     x0 = None
     if with_x0:
+        B = len(systems) * len(inputs)
         x0 = np.random.default_rng(7).normal(0.0, 1e-4, (B, systems[0].A.shape[0]))
-    got = block_responses(systems, inputs, T, x0=x0, extremes=start, cross=True)
-    full = block_responses(systems, inputs, T, x0=x0, cross=True)
-    scale = np.max(np.abs(full), axis=1, keepdims=True) + 1e-3
-    want = np.stack((full[:, start:].max(axis=1), full[:, start:].min(axis=1)), axis=1)
-    assert np.all(np.abs(got - want) <= 1e-12 * scale)
-    for c in range(B):  # input-major
-        k, j = divmod(c, len(systems))
-        y = simulate(systems[j], inputs[k], T, x0=None if x0 is None else x0[c], outputs="a_h").y[0]
-        assert abs(got[c, 0] - y[start:].max()) <= 1e-9 * scale[c, 0]
-        assert abs(got[c, 1] - y[start:].min()) <= 1e-9 * scale[c, 0]
+    _assert_extremes(systems, inputs, T, start, x0)
 
 
 @settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -103,17 +111,7 @@ def test_lines_as_events_give_the_extremes_of_the_full_responses(rail_list, cars
     """Rails of lines (with jumps, knots on and off the grid, a slope feed-through or none)
     against the full responses and the single-case solver."""
     systems = [_system(*c, feed=feed) for c in cars]
-    inputs = [sample_input(_lines(*r), T) for r in rail_list]
-    got = block_responses(systems, inputs, T, extremes=start, cross=True)
-    full = block_responses(systems, inputs, T, cross=True)
-    scale = np.max(np.abs(full), axis=1, keepdims=True) + 1e-3
-    want = np.stack((full[:, start:].max(axis=1), full[:, start:].min(axis=1)), axis=1)
-    assert np.all(np.abs(got - want) <= 1e-12 * scale)
-    for c in range(len(systems) * len(inputs)):
-        k, j = divmod(c, len(systems))
-        y = simulate(systems[j], inputs[k], T, outputs="a_h").y[0]
-        assert abs(got[c, 0] - y[start:].max()) <= 1e-9 * scale[c, 0]
-        assert abs(got[c, 1] - y[start:].min()) <= 1e-9 * scale[c, 0]
+    _assert_extremes(systems, [sample_input(_lines(*r), T) for r in rail_list], T, start)
 
 
 def test_what_each_rail_is_as_events():
@@ -161,20 +159,11 @@ def test_sines_as_events_give_the_extremes_of_the_full_responses(
     inputs = [sample_input(_sines(sd, freq, live), T) for sd in seeds]
     kinds = [bs.input_events(u, np.arange(4)) for u in inputs]
     assert all(k[0] == "sines" for k in kinds)
-    B = len(systems) * len(inputs)
     x0 = None
     if with_x0:
+        B = len(systems) * len(inputs)
         x0 = np.random.default_rng(3).normal(0.0, 1e-4, (B, systems[0].A.shape[0]))
-    got = block_responses(systems, inputs, T, x0=x0, extremes=start, cross=True)
-    full = block_responses(systems, inputs, T, x0=x0, cross=True)
-    scale = np.max(np.abs(full), axis=1, keepdims=True) + 1e-3
-    want = np.stack((full[:, start:].max(axis=1), full[:, start:].min(axis=1)), axis=1)
-    assert np.all(np.abs(got - want) <= 1e-11 * scale)
-    for c in range(B):
-        k, j = divmod(c, len(systems))
-        y = simulate(systems[j], inputs[k], T, x0=None if x0 is None else x0[c], outputs="a_h").y[0]
-        assert abs(got[c, 0] - y[start:].max()) <= 1e-9 * scale[c, 0]
-        assert abs(got[c, 1] - y[start:].min()) <= 1e-9 * scale[c, 0]
+    _assert_extremes(systems, inputs, T, start, x0, rtol=1e-11)
 
 
 def test_a_sine_with_a_kink_is_left_to_the_block_products():
@@ -258,8 +247,4 @@ def test_records_of_one_block_or_about(samples, ex):
     assert t.size == samples
     systems = [case_system(P, s), case_system(P.replace(k2=1.2e5), s)]
     u = case_inputs(P, ex, "unilateral", 1e-3, s)[1]
-    got = block_responses(systems, [u], t, extremes=0, cross=True)
-    full = block_responses(systems, [u], t, cross=True)
-    scale = np.max(np.abs(full), axis=1, keepdims=True) + 1e-3
-    want = np.stack((full.max(axis=1), full.min(axis=1)), axis=1)
-    assert np.all(np.abs(got - want) <= 1e-12 * scale)
+    _assert_extremes(systems, [u], t, 0, solver=False)
