@@ -6,7 +6,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from elevib.sim.cases.run import EXCITATIONS, Settings, case_inputs, case_system, initial_state
-from elevib.sim.engines.batch import Basis, batch_responses, modal_plan, simulate_batch
+from elevib.sim.engines.batch import Basis, modal_plan, simulate_batch
+from elevib.sim.engines.dispatch import Batch, responses
 from elevib.sim.engines.solver import sample_input, simulate, time_grid
 from elevib.sim.model.params import load_parameters
 
@@ -39,8 +40,8 @@ case = st.tuples(
 
 
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(cases=st.lists(case, min_size=1, max_size=5), backend=st.sampled_from(["lfilter", "lapack"]))
-def test_batch_equals_single_cases(cases, backend):
+@given(cases=st.lists(case, min_size=1, max_size=5), method=st.sampled_from(["lfilter", "lapack"]))
+def test_batch_equals_single_cases(cases, method):
     systems, inputs, x0, refs = [], [], [], []
     for v0, k2, c2, L, ex, dist, amp, state in cases:
         p = P.replace(v0=v0, k2=k2 * 1e3, c2=c2).with_spacing(L)
@@ -49,7 +50,8 @@ def test_batch_equals_single_cases(cases, backend):
         inputs.append(sampled)
         x0.append(x)
         refs.append(_single(sys_, sampled, x))
-    got = batch_responses(systems, inputs, T, x0=np.array(x0), backend=backend)
+    batch = Batch.of(systems, inputs, T, x0=np.array(x0), method=method)
+    got = responses(batch, backend="recurrence")
     for g, r in zip(got, refs, strict=True):
         assert np.max(np.abs(g - r)) <= 1e-9 * np.max(np.abs(r))
 
@@ -146,8 +148,8 @@ def test_block_engine_one_input_same_system_repeated(layout):
         assert np.max(np.abs(row - ref)) <= 1e-9 * np.max(np.abs(ref))
 
 
-@pytest.mark.parametrize("backend", ["lfilter", "lapack"])
-def test_a_nearly_defective_system_runs_case_by_case(backend):
+@pytest.mark.parametrize("method", ["lfilter", "lapack"])
+def test_a_nearly_defective_system_runs_case_by_case(method):
     # k2 = 100 N/mm with c2 = 2000 N s/m: eigenvector condition ~1e11, too close to defective
     # for the modal method; the batch gives the single-case solver's ("expm") responses.
     from elevib.sim.engines.solver import MAX_MODAL_CONDITION
@@ -156,6 +158,7 @@ def test_a_nearly_defective_system_runs_case_by_case(backend):
     sys_, sampled, x0 = _case(p, "sinusoidal", "parallel", 1e-3, "rest")
     assert sys_.modal.condition > MAX_MODAL_CONDITION
     want = _single(sys_, sampled, x0)
-    y = batch_responses([sys_, sys_], [sampled, sampled.scaled(2.0)], T, backend=backend)
+    batch = Batch.of([sys_, sys_], [sampled, sampled.scaled(2.0)], T, method=method)
+    y = responses(batch, backend="recurrence")
     np.testing.assert_allclose(y[0], want, rtol=0, atol=1e-12 * abs(want).max())
     np.testing.assert_allclose(y[1], 2 * want, rtol=0, atol=2e-12 * abs(want).max())

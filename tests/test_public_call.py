@@ -22,13 +22,13 @@ from elevib.sim.model.params import load_parameters
 P = load_parameters()
 
 
-def _built_again(p, excitation, distribution, amplitude, s, outputs="a_h", backend="lapack"):
+def _built_again(p, excitation, distribution, amplitude, s, outputs="a_h", method="lapack"):
     """The case as it was run before anything was kept: every piece built for this call."""
     system = case_system(p, s)
     u, sampled = case_inputs(p, excitation, distribution, amplitude, s)
     x0 = initial_state(system, u, p, excitation, s)
     t = time_grid(s.duration, s.fs)
-    return simulate(system, sampled, t, x0=x0, outputs=outputs, backend=backend)
+    return simulate(system, sampled, t, x0=x0, outputs=outputs, method=method)
 
 
 @settings(max_examples=12, deadline=None)
@@ -38,17 +38,17 @@ def _built_again(p, excitation, distribution, amplitude, s, outputs="a_h", backe
     amplitude=st.floats(0.0, 5e-3),
     k2=st.floats(6e4, 1.5e5),
     start=st.sampled_from(["rest", "static", "periodic"]),
-    backend=st.sampled_from(["lapack", "lfilter"]),
+    method=st.sampled_from(["lapack", "lfilter"]),
 )
 def test_kept_pieces_give_the_numbers_of_the_pieces_built_again(
-    excitation, distribution, amplitude, k2, start, backend
+    excitation, distribution, amplitude, k2, start, method
 ):
     p = P.replace(k2=k2)
     s = Settings(duration=3.0, initial_state=start, height=-1.0)
     clear_case_caches()
-    first = response(p, excitation, distribution, amplitude, s, outputs=None, backend=backend)
-    again = response(p, excitation, distribution, amplitude, s, outputs=None, backend=backend)
-    ref = _built_again(p, excitation, distribution, amplitude, s, outputs=None, backend=backend)
+    first = response(p, excitation, distribution, amplitude, s, outputs=None, method=method)
+    again = response(p, excitation, distribution, amplitude, s, outputs=None, method=method)
+    ref = _built_again(p, excitation, distribution, amplitude, s, outputs=None, method=method)
     for r in (first, again):
         assert np.array_equal(r.y, ref.y)
         assert np.array_equal(r.final_state, ref.final_state)

@@ -151,7 +151,7 @@ def test_modal_and_expm_methods_agree(params, excitation):
     u = rail_inputs(excitation, "parallel", 1e-3, p, 5.0, 400.0)
     t = time_grid(5.0, 397.0)
     sys_ = LinearSystem.from_parameters(p)
-    a = simulate(sys_, u, t, method="modal")
+    a = simulate(sys_, u, t, method="lapack")
     b = simulate(sys_, u, t, method="expm")
     assert rel_err(a.y, b.y) < 1e-9
     assert rel_err(a.final_state, b.final_state) < 1e-9
@@ -161,9 +161,9 @@ def test_engines_agree(params):
     u = rail_inputs("pulsed", "unilateral", 1e-3, params, 10.0, 1000.0)
     t = time_grid(10.0, 1000.0)
     sys_ = LinearSystem.from_parameters(params)
-    a = simulate(sys_, u, t, outputs="a_h", backend="lapack", final_state=False)
-    b = simulate(sys_, u, t, outputs="a_h", backend="lfilter", final_state=False)
-    c = simulate(sys_, u, t, outputs=("a_h", "x", "x1"), backend="lfilter")
+    a = simulate(sys_, u, t, outputs="a_h", method="lapack", final_state=False)
+    b = simulate(sys_, u, t, outputs="a_h", method="lfilter", final_state=False)
+    c = simulate(sys_, u, t, outputs=("a_h", "x", "x1"), method="lfilter")
     assert rel_err(a.y[0], b.y[0]) < 1e-11
     assert rel_err(a.y[0], c.y[0]) < 1e-11
 

@@ -143,7 +143,7 @@ def test_amplitude_sweep_equals_its_scaled_responses_exactly(p):
         u, sampled = case_inputs(p, ex, "unilateral", 1.0, S)
         x0 = initial_state(system, u, p, ex, S)
         t = time_grid(S.duration, S.fs)
-        basis = Basis.build(system, [sampled], t, x0=x0[None, :], backend="lapack")
+        basis = Basis.build(system, [sampled], t, x0=x0[None, :], method="lapack")
         c = np.array(values) * 1e-3
         want = basis.reduce(c[:, None], lambda y: metric_rows(y, S))
         y = basis.y[0]

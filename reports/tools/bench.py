@@ -75,8 +75,8 @@ def bench_solvers() -> dict:
     scale = np.max(np.abs(ref))
     samples = sample_input(u, t).plus
 
-    def ours(backend):
-        return simulate(sys_, u, t, outputs="x_ddot", final_state=False, backend=backend).y[0]
+    def ours(method):
+        return simulate(sys_, u, t, outputs="x_ddot", final_state=False, method=method).y[0]
 
     def with_lsim():
         return lsim((A, B, C[None, :], np.zeros((1, 4))), samples.T, t)[1]
@@ -227,7 +227,7 @@ inputs = [case_inputs(p.replace(v0=v), "stepped", "unilateral", 1e-3, s)[1]
           for v in np.linspace(3.25, 5.0, 32)]
 t = time_grid(s.duration, s.fs)
 gen, gen_cpu = best(lambda: simulate_batch(sys_, inputs, t))
-one, _ = best(lambda: [simulate(sys_, u, t, outputs="a_h", final_state=False, backend="lfilter")
+one, _ = best(lambda: [simulate(sys_, u, t, outputs="a_h", final_state=False, method="lfilter")
                        for u in inputs[:8]])
 from elevib.sim.engines.batch import modal_plan
 from elevib.sim.engines.block import block_flops
@@ -537,29 +537,27 @@ def bench_public_call() -> dict:
     t = time_grid(s.duration, s.fs)
     row = sys_.output_index("a_h")
     out = {}
-    for backend in ("lapack", "lfilter"):
-        out[f"engine_{backend}_s"] = _best(
-            lambda e=backend: simulate(
-                sys_, sampled, t, outputs="a_h", final_state=False, backend=e
-            ),
+    for method in ("lapack", "lfilter"):
+        out[f"engine_{method}_s"] = _best(
+            lambda e=method: simulate(sys_, sampled, t, outputs="a_h", final_state=False, method=e),
             repeat=9,
         )
-        out[f"engine_final_{backend}_s"] = _best(
-            lambda e=backend: simulate(sys_, sampled, t, outputs="a_h", backend=e), repeat=9
+        out[f"engine_final_{method}_s"] = _best(
+            lambda e=method: simulate(sys_, sampled, t, outputs="a_h", method=e), repeat=9
         )
-        out[f"public_{backend}_s"] = _best(
-            lambda e=backend: response(p, "stepped", "unilateral", 1e-3, Settings(), backend=e),
+        out[f"public_{method}_s"] = _best(
+            lambda e=method: response(p, "stepped", "unilateral", 1e-3, Settings(), method=e),
             repeat=9,
         )
 
-        def cold(e=backend):  # nothing kept from an earlier call: system, modes, rails built
+        def cold(e=method):  # nothing kept from an earlier call: system, modes, rails built
             clear_case_caches()
-            return response(p, "stepped", "unilateral", 1e-3, Settings(), backend=e)
+            return response(p, "stepped", "unilateral", 1e-3, Settings(), method=e)
 
-        out[f"public_cold_{backend}_s"] = _best(cold, repeat=9)
+        out[f"public_cold_{method}_s"] = _best(cold, repeat=9)
         for key in ("public", "public_cold"):
-            out[f"{key}_over_engine_{backend}"] = (
-                out[f"{key}_{backend}_s"] / out[f"engine_{backend}_s"]
+            out[f"{key}_over_engine_{method}"] = (
+                out[f"{key}_{method}_s"] / out[f"engine_{method}_s"]
             )
     try:
         import control

@@ -332,7 +332,7 @@ def response(
     outputs: str | tuple[str, ...] | None = "a_h",
     system: LinearSystem | None = None,
     final_state: bool = True,
-    backend: str = "lapack",
+    method: str = "lapack",
     inputs=None,
 ) -> Response:
     """Simulate one case.
@@ -355,8 +355,8 @@ def response(
         A prebuilt system for ``params`` and ``settings.height`` (saves its construction).
     final_state : bool
         Whether to return the state at the last sample.
-    backend : {"lapack", "lfilter"}
-        Recurrence engine of the solver (:data:`sim.engines.solver.BACKENDS`).
+    method : {"lapack", "lfilter", "expm"}
+        The solver's method (:data:`sim.engines.solver.METHODS`).
     inputs : tuple (PiecewiseLinear, SampledInput), optional
         The rail inputs of this case already built (by :func:`case_inputs`); sweeps whose
         variable does not change the rails reuse them.
@@ -416,9 +416,7 @@ def response(
     else:
         u, sampled = inputs
     x0 = initial_state(system, u, params, excitation, settings)
-    r = simulate(
-        system, sampled, t, x0=x0, outputs=outputs, final_state=final_state, backend=backend
-    )
+    r = simulate(system, sampled, t, x0=x0, outputs=outputs, final_state=final_state, method=method)
     if not np.all(np.isfinite(r.y)):
         raise ValueError(
             "the response is not finite: the parameters make the model numerically singular "
@@ -611,7 +609,7 @@ def peak_to_peak(
     amplitude: float = 1e-3,
     settings: Settings | None = None,
     system: LinearSystem | None = None,
-    backend: str = "lapack",
+    method: str = "lapack",
 ) -> float:
     """The cabin's peak-to-peak acceleration metric for one case [m/s^2].
 
@@ -634,6 +632,6 @@ def peak_to_peak(
         outputs="a_h",
         system=system,
         final_state=False,
-        backend=backend,
+        method=method,
     )
     return metric(r.y[0], settings)

@@ -5,7 +5,9 @@ The one interface: :func:`~elevib.sim.engines.dispatch.responses` of a
 ``cross``, ``extremes``), whose ``backend`` (``"auto"``: the dispatcher's choice, ``choose``) is
 one of ``BACKENDS``: ``exact`` (:mod:`~elevib.sim.engines.exact`), ``recurrence``
 (:mod:`~elevib.sim.engines.recurrence`) and ``block`` (:mod:`~elevib.sim.engines.responses`),
-modules of one signature ``run(batch, reduce)``.
+modules of one signature ``run(batch, reduce)``.  The words are kept apart: ``backend`` says
+which engine runs the cases, ``method`` the algorithm inside it (``batch.method``, the modal
+recurrences' lapack or lfilter; the solver's ``method`` also takes ``expm``).
 
 What lives here:
 
@@ -13,8 +15,9 @@ What lives here:
   and :mod:`~elevib.sim.engines.request`, what an engine is asked for (``Batch``; a backend's
   result for no cases, ``empty``, and for some, ``finish``).
 - :mod:`~elevib.sim.engines.solver`: the exact solver of one case for piecewise-linear inputs
-  (``simulate``, its ``Response`` and ``free_response``; its own ``BACKENDS``, lapack or lfilter,
-  ``MAX_MODAL_CONDITION``, ``STREAM_BLOCK``), the time grid and the sampled inputs
+  (``simulate``, its ``Response`` and ``free_response``; its ``METHODS``, the modal
+  ``RECURRENCES`` lapack or lfilter and ``expm``; ``MAX_MODAL_CONDITION``, ``STREAM_BLOCK``), the
+  time grid and the sampled inputs
   (``time_grid``, ``grid_step``, ``grid_tolerance``, ``sample_input``, ``SampledInput``); the
   backend ``exact`` runs it case by case.
 - :mod:`~elevib.sim.engines.batch`: the same discretisation vectorised across cases

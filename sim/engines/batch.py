@@ -1,6 +1,6 @@
 """Many cases in one call: the exact solver of :mod:`sim.engines.solver`, vectorised across cases.
 
-The discretisation is the one of :func:`sim.engines.solver.simulate` (method ``"modal"``, one
+The discretisation is the one of :func:`sim.engines.solver.simulate` (its modal methods, one
 output): first-order hold in modal coordinates with the ``phi``-function weights of
 :func:`sim.engines.solver._foh_weights`, knots strictly between samples split their interval exactly
 (:func:`sim.engines.solver._interior_corrections`), and per visible mode the real second-order
@@ -15,8 +15,9 @@ recurrence
   the system alone (modes, hold weights, the FIR matrices ``P0..P3``) is computed once; the
   drives of all cases come from two BLAS products, and each mode's recurrence runs over all
   cases in one ``scipy.signal.lfilter`` call (``axis=-1``), or one banded LAPACK solve.
-* :func:`batch_responses` -- many systems and/or many inputs: cases are grouped by system and
-  each group goes through :func:`simulate_batch`.
+* many systems and/or many inputs through the engine interface
+  (:func:`sim.engines.dispatch.responses`; its ``recurrence`` backend groups the cases by system
+  and runs each group through :func:`simulate_batch`).
 * :func:`sim.engines.responses.block_responses` -- many systems and/or many inputs (design maps, the
   sweeps of Figs. 11-14): the same recurrences evaluated block by block, so that nearly all the
   work is one matrix product per chunk of cases (its own module).
@@ -48,6 +49,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from elevib.sim.engines.solver import (
+    RECURRENCES,
     SampledInput,
     _foh_weights,
     _interior_corrections,
@@ -58,7 +60,6 @@ from elevib.sim.model.system import LinearSystem
 __all__ = [
     "Basis",
     "ModalPlan",
-    "batch_responses",
     "modal_plan",
     "simulate_batch",
     "CHUNK",
@@ -184,7 +185,7 @@ def _chunk(
     t: np.ndarray,
     inputs: Sequence[SampledInput],
     x0: np.ndarray | None,
-    backend: str,
+    method: str,
 ) -> np.ndarray:
     """Responses of ``len(inputs)`` cases of one system, shape ``(b, N)``."""
     b, N, n = len(inputs), t.size, plan.n_modes
@@ -213,7 +214,7 @@ def _chunk(
         r[:, i, corr_k + 1] += dg.real
         inside = corr_k + 2 < N
         r[:, i, corr_k[inside] + 2] -= (ca[:, None] * dg[:, inside]).real
-    if backend == "lfilter":
+    if method == "lfilter":
         from scipy.signal import lfilter
 
         y = np.zeros((b, N))
@@ -234,7 +235,7 @@ def simulate_batch(
     t: np.ndarray,
     x0: np.ndarray | None = None,
     output: str = "a_h",
-    backend: str = "lfilter",
+    method: str = "lfilter",
     reduce: Callable[[np.ndarray], np.ndarray] | None = None,
     chunk: int = CHUNK,
 ) -> np.ndarray:
@@ -252,8 +253,8 @@ def simulate_batch(
         Initial states (zero by default).
     output : str
         Output name (``"a_h"`` by default).
-    backend : {"lfilter", "lapack"}
-        Recurrence engine, as in :data:`sim.engines.solver.BACKENDS`.
+    method : {"lfilter", "lapack"}
+        The recurrences' algorithm, as in :data:`sim.engines.solver.RECURRENCES`.
     reduce : callable, optional
         Applied to each chunk of responses ``(b, N)``, returning one value (or row) per case;
         the full responses are then never held all at once.
@@ -271,8 +272,8 @@ def simulate_batch(
     """
     t = np.asarray(t, dtype=float)
     h = check_grid(t)
-    if backend not in ("lfilter", "lapack"):
-        raise ValueError(f"engine must be 'lfilter' or 'lapack', got {backend!r}")
+    if method not in RECURRENCES:
+        raise ValueError(f"method must be one of {', '.join(RECURRENCES)}, got {method!r}")
     if not isinstance(system, ModalPlan) and _nearly_defective(system):
         return _one_by_one(system, inputs, t, x0, output, reduce, chunk)
     plan = system if isinstance(system, ModalPlan) else modal_plan(system, h, output)
@@ -292,7 +293,7 @@ def simulate_batch(
     out = []
     for i in range(0, B, chunk):
         y = _chunk(
-            plan, t, inputs[i : i + chunk], None if x0 is None else x0[i : i + chunk], backend
+            plan, t, inputs[i : i + chunk], None if x0 is None else x0[i : i + chunk], method
         )
         out.append(y if reduce is None else np.asarray(reduce(y)))
     if not out:
@@ -331,52 +332,6 @@ def _one_by_one(system, inputs, t, x0, output, reduce, chunk) -> np.ndarray:
     return np.concatenate(out, axis=0)
 
 
-def batch_responses(
-    systems: LinearSystem | Sequence[LinearSystem],
-    inputs: SampledInput | Sequence[SampledInput],
-    t: np.ndarray,
-    x0: np.ndarray | None = None,
-    output: str = "a_h",
-    backend: str = "lfilter",
-    reduce: Callable[[np.ndarray], np.ndarray] | None = None,
-) -> np.ndarray:
-    """Exact responses of many cases, each a (system, input, initial state).
-
-    ``systems`` and ``inputs`` are either single objects (shared by every case) or sequences of
-    one length ``B``.  Cases with the *same system object* are run together by
-    :func:`simulate_batch` (build each system once and reuse it); results keep the case order.
-    """
-    many_s = not isinstance(systems, LinearSystem)
-    many_u = not isinstance(inputs, SampledInput)
-    if not (many_s or many_u):
-        systems, many_s = [systems], True
-    B = len(systems) if many_s else len(inputs)
-    if many_s and many_u and len(systems) != len(inputs):
-        raise ValueError(f"{len(systems)} systems but {len(inputs)} inputs")
-    sys_of = (lambda i: systems[i]) if many_s else (lambda i: systems)
-    u_of = (lambda i: inputs[i]) if many_u else (lambda i: inputs)
-    groups: dict[int, list[int]] = {}
-    for i in range(B):
-        groups.setdefault(id(sys_of(i)), []).append(i)
-    h = check_grid(t)
-    results: list[np.ndarray | None] = [None] * B
-    for idx in groups.values():
-        first = sys_of(idx[0])
-        plan = first if _nearly_defective(first) else modal_plan(first, h, output)
-        res = simulate_batch(
-            plan,
-            [u_of(i) for i in idx],
-            t,
-            None if x0 is None else np.asarray(x0)[idx],
-            output,
-            backend,
-            reduce,
-        )
-        for j, i in enumerate(idx):
-            results[i] = res[j]
-    return np.stack(results)
-
-
 @dataclass(frozen=True)
 class Basis:
     """The responses of one system to ``K`` basis inputs; linear combinations cost one GEMM.
@@ -405,10 +360,10 @@ class Basis:
         t: np.ndarray,
         x0: np.ndarray | None = None,
         output: str = "a_h",
-        backend: str = "lfilter",
+        method: str = "lfilter",
     ) -> Basis:
         """Basis responses by :func:`simulate_batch` (exact)."""
-        return cls(simulate_batch(system, inputs, t, x0, output, backend))
+        return cls(simulate_batch(system, inputs, t, x0, output, method))
 
     @property
     def size(self) -> int:

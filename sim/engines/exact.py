@@ -2,9 +2,9 @@
 
 ``run(batch, reduce)`` has the signature of every backend (:mod:`sim.engines.dispatch`): the
 responses of ``batch``'s cases ``(B, N)``, their extremes ``(B, 2)`` or the stacked results of
-``reduce``.  Each case is one call of the single-case solver with ``method="modal"``, which takes
-its ``"expm"`` method for a nearly defective system; ``batch.method`` picks the solver's
-recurrence (lapack or lfilter).  It is the slowest backend and the one the others are held to
+``reduce``.  Each case is one call of the single-case solver with ``batch.method``, its modal
+recurrence (lapack or lfilter), which takes its ``"expm"`` method for a nearly defective
+system.  It is the slowest backend and the one the others are held to
 (tests/test_engines.py).  It takes systems, and the modal plans of full systems (their
 ``system``); a plan restricted to some input channels (:func:`sim.engines.block.restrict_plan`)
 belongs to the modal engines and is refused.
@@ -67,7 +67,7 @@ def run(batch: Batch, reduce: Callable[[np.ndarray], np.ndarray] | None = None) 
                 x0=x0,
                 outputs=batch.output,
                 final_state=False,
-                backend=batch.method,
+                method=batch.method,
             )
             rows.append(r.y[0])
         out.append(finish(np.stack(rows), batch, reduce))

@@ -58,7 +58,7 @@ def run(batch: Batch, reduce: Callable[[np.ndarray], np.ndarray] | None = None) 
             batch.t,
             x0=None if batch.x0 is None else batch.x0[idx],
             output=batch.output,
-            backend=batch.method,
+            method=batch.method,
             reduce=lambda y: finish(y, batch, reduce),
         )
         parts.append((idx, y))

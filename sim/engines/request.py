@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from elevib.sim.engines.batch import ModalPlan, check_grid
-from elevib.sim.engines.solver import BACKENDS, SampledInput
+from elevib.sim.engines.solver import RECURRENCES, SampledInput
 from elevib.sim.model.system import LinearSystem
 
 __all__ = ["Batch", "empty", "finish"]
@@ -57,7 +57,7 @@ class Batch:
         Ask for each case's max and min over samples ``extremes .. N - 1`` only, ``(B, 2)``.
     method : {"lfilter", "lapack"}
         The algorithm of the modal recurrences inside the engines that run them
-        (:data:`sim.engines.solver.BACKENDS`); the block engine has none.
+        (:data:`sim.engines.solver.RECURRENCES`); the block engine has none.
     """
 
     systems: tuple
@@ -101,8 +101,8 @@ class Batch:
             raise ValueError("cross: give a sequence of systems and a sequence of inputs")
         if not cross and len(sys_t) > 1 and len(u_t) > 1 and len(sys_t) != len(u_t):
             raise ValueError(f"{len(sys_t)} systems but {len(u_t)} inputs")
-        if method not in BACKENDS:
-            raise ValueError(f"method = {method!r}: must be one of {', '.join(BACKENDS)}")
+        if method not in RECURRENCES:
+            raise ValueError(f"method = {method!r}: must be one of {', '.join(RECURRENCES)}")
         batch = cls(sys_t, u_t, t, None, output, bool(cross), extremes, method)
         if extremes is not None and not 0 <= extremes < t.size:
             raise ValueError(f"extremes = {extremes}: must be in [0, {t.size - 1}]")

@@ -12,14 +12,14 @@ triangular rails are piecewise linear, so their responses are exact; the sinusoi
 represented by its piecewise-linear interpolant on the sampling grid, whose response is exact (the
 interpolant differs from the sine by at most ``h^2 w^2 H / 8``).
 
-Two methods share that definition:
+Three methods (:data:`METHODS`) share that definition:
 
-``"modal"`` (default)
-    Diagonalizes ``A`` once; each mode is then a first-order recurrence with a constant factor
+``"lapack"`` (default) and ``"lfilter"``, the modal recurrences
+    Diagonalize ``A`` once; each mode is then a first-order recurrence with a constant factor
     (for one or two outputs, a real second-order one per mode), run in C with no Python loop over
     samples: by LAPACK's banded triangular solve or by ``scipy.signal.lfilter`` (see
-    :data:`BACKENDS`).  Used when the eigenvector matrix is well conditioned (it is for positive
-    damping; repeated eigenvalues of the symmetric roller pairs are fine).
+    :data:`RECURRENCES`).  Used when the eigenvector matrix is well conditioned (it is for
+    positive damping; repeated eigenvalues of the symmetric roller pairs are fine).
 ``"expm"``
     Block matrix exponential as in ``scipy.signal.lsim`` and a Python loop over samples: slower,
     independent of the eigen-decomposition, and the fallback for nearly defective ``A``.
@@ -46,14 +46,17 @@ MAX_MODAL_CONDITION = 1e8
 #: by block (:func:`_simulate_streamed`), so that memory per sample is the requested outputs.
 STREAM_BLOCK = 1 << 15
 
-#: Engines that run the modal recurrences (both exact, the same arithmetic up to rounding):
+#: The algorithms that run the modal recurrences (both exact, the same arithmetic up to rounding):
 #: ``"lapack"`` solves them as one banded triangular system (``?tbtrs``, no extra import);
 #: ``"lfilter"`` runs ``scipy.signal.lfilter`` per mode (about 1.8x faster per sample, but
 #: importing ``scipy.signal`` costs about 0.6 s, so sweeps use it and single runs do not).
-BACKENDS = ("lapack", "lfilter")
+RECURRENCES = ("lapack", "lfilter")
+#: The methods of :func:`simulate`: a modal recurrence (:data:`RECURRENCES`), or ``"expm"``,
+#: the state-space discretisation by the block matrix exponential (the reference).
+METHODS = (*RECURRENCES, "expm")
 
 
-def _recurrence(coeffs: list[np.ndarray], drive: np.ndarray, backend: str) -> np.ndarray:
+def _recurrence(coeffs: list[np.ndarray], drive: np.ndarray, method: str) -> np.ndarray:
     """Solve ``y_j + c1 y_j-1 + ... + cp y_j-p = drive_j`` row by row, with ``y_-1.. = 0``.
 
     Parameters
@@ -62,11 +65,11 @@ def _recurrence(coeffs: list[np.ndarray], drive: np.ndarray, backend: str) -> np
         ``[c1, ..., cp]``, one value per row.
     drive : ndarray, shape (rows, N)
         Real or complex right-hand sides.
-    backend : {"lapack", "lfilter"}
-        See :data:`BACKENDS`.
+    method : {"lapack", "lfilter"}
+        See :data:`RECURRENCES`.
     """
     rows, n = drive.shape
-    if backend == "lfilter":
+    if method == "lfilter":
         from scipy.signal import lfilter
 
         out = np.empty_like(drive)
@@ -380,7 +383,7 @@ def _simulate_streamed(
     x0: np.ndarray,
     rows: np.ndarray,
     want_final: bool,
-    backend: str,
+    method: str,
     block: int | None = None,
 ) -> tuple[np.ndarray, np.ndarray | None]:
     """The modal method block by block: memory per sample is the requested outputs only.
@@ -422,7 +425,7 @@ def _simulate_streamed(
         drive[:, 0] = eta
         drive[:, 1:] = _cmatmul(Ga, s.plus[:, :-1]) + _cmatmul(Gb, s.minus[:, 1:])
         drive[:, corr_k + 1] += corr
-        etab = _recurrence([-a], drive, backend)
+        etab = _recurrence([-a], drive, method)
         y[:, i0 : i1 + 1] = (
             (Cm.real @ etab.real) - (Cm.imag @ etab.imag) + Dr @ s.plus + Er @ s.slope
         )
@@ -441,10 +444,10 @@ def _simulate_modal(
     x0: np.ndarray,
     rows: np.ndarray,
     want_final: bool,
-    backend: str,
+    method: str,
 ) -> tuple[np.ndarray, np.ndarray | None]:
     if want_final and rows.size <= 2:  # few outputs: their fast path, and the last state alone
-        y, _ = _simulate_modal(system, t, s, x0, rows, False, backend)
+        y, _ = _simulate_modal(system, t, s, x0, rows, False, method)
         return y, _final_state(system, t, s, x0)
     mf = system.modal
     h = grid_step(t)
@@ -485,7 +488,7 @@ def _simulate_modal(
             ro[:, corr_k[inside] + 2] -= (np.conj(a)[:, None] * dg[:, inside]).real
         c1 = np.tile(-2.0 * a.real, n_out)
         c2 = np.tile(np.abs(a) ** 2, n_out)
-        rho = _recurrence([c1, c2], r.reshape(n_out * n_rep, N), backend)
+        rho = _recurrence([c1, c2], r.reshape(n_out * n_rep, N), method)
         y = rho.reshape(n_out, n_rep, N).sum(axis=1)
         return y, x_last
     # General case: modal states, one complex first-order recurrence per mode.
@@ -494,7 +497,7 @@ def _simulate_modal(
     drive = np.empty((n_rep, N), dtype=complex)
     drive[:, 0] = eta0
     drive[:, 1:] = f
-    eta = _recurrence([-a], drive, backend)
+    eta = _recurrence([-a], drive, method)
     y += (Cm.real @ eta.real) - (Cm.imag @ eta.imag)
     x_last = ((mf.V * mf.weight[None, :]) @ eta[:, -1]).real
     return y, x_last
@@ -591,9 +594,8 @@ def simulate(
     t: np.ndarray,
     x0: np.ndarray | None = None,
     outputs: str | tuple[str, ...] | None = None,
-    method: str = "modal",
+    method: str = "lapack",
     final_state: bool = True,
-    backend: str = "lapack",
 ) -> Response:
     """Exact response of ``system`` to the piecewise-linear input ``u``, sampled at ``t``.
 
@@ -611,14 +613,13 @@ def simulate(
         State at ``t[0]``; zero (the system at rest) by default.
     outputs : str or tuple of str, optional
         Output names to return (all by default).
-    method : {"modal", "expm"}
-        ``"modal"`` (fast) or ``"expm"`` (reference). ``"modal"`` falls back to ``"expm"`` when
-        ``A`` is nearly defective (condition of its eigenvectors above
+    method : {"lapack", "lfilter", "expm"}
+        The modal recurrences by LAPACK or by ``lfilter`` (fast, :data:`RECURRENCES`; they agree
+        to rounding), or ``"expm"`` (the reference).  A modal method falls back to ``"expm"``
+        when ``A`` is nearly defective (condition of its eigenvectors above
         :data:`MAX_MODAL_CONDITION`).
     final_state : bool
         Also return the state at the last sample (costs one pass; sweeps switch it off).
-    backend : {"lapack", "lfilter"}
-        How the modal recurrences run (:data:`BACKENDS`); the results agree to rounding.
 
     Returns
     -------
@@ -632,17 +633,15 @@ def simulate(
         raise ValueError("t must be uniformly spaced and increasing (use time_grid)")
     if np.max(np.abs(t - (t[0] + h * np.arange(t.size)))) > grid_tolerance(t, h):
         raise ValueError("t must be uniformly spaced and increasing (use time_grid)")
-    if method not in ("modal", "expm"):
-        raise ValueError(f"method must be 'modal' or 'expm', got {method!r}")
-    if backend not in BACKENDS:
-        raise ValueError(f"engine must be one of {', '.join(BACKENDS)}, got {backend!r}")
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
     rows = system.output_index(outputs)
     x0 = np.zeros(system.n_states) if x0 is None else np.asarray(x0, dtype=float)
     if x0.shape != (system.n_states,):
         raise ValueError(f"x0 must have shape ({system.n_states},), got {x0.shape}")
-    modal = method == "modal" and system.modal.condition <= MAX_MODAL_CONDITION
+    modal = method in RECURRENCES and system.modal.condition <= MAX_MODAL_CONDITION
     if modal and not isinstance(u, SampledInput) and t.size > STREAM_BLOCK:
-        y, x_last = _simulate_streamed(system, u, t, h, x0, rows, final_state, backend)
+        y, x_last = _simulate_streamed(system, u, t, h, x0, rows, final_state, method)
         names = tuple(system.output_names[i] for i in rows)
         return Response(t=t, y=y, names=names, final_state=x_last)
     s = u if isinstance(u, SampledInput) else sample_input(u, t, h)
@@ -653,7 +652,7 @@ def simulate(
             f"input has {s.plus.shape[0]} channels; the system takes {system.n_inputs}"
         )
     if modal:
-        y, x_last = _simulate_modal(system, t, s, x0, rows, want_final=final_state, backend=backend)
+        y, x_last = _simulate_modal(system, t, s, x0, rows, want_final=final_state, method=method)
     else:
         y, x_last = _simulate_expm(system, t, s, x0, rows)
     y = y + system.D[rows] @ s.plus + system.E[rows] @ s.slope

@@ -36,7 +36,7 @@ from elevib.sim.cases.run import (
 from elevib.sim.engines.batch import Basis
 from elevib.sim.engines.block import fill_modal_forms
 from elevib.sim.engines.dispatch import Batch, responses
-from elevib.sim.engines.solver import BACKENDS, time_grid
+from elevib.sim.engines.solver import RECURRENCES, time_grid
 from elevib.sim.model.params import Parameters
 from elevib.sim.rails.envelope import STEPPED_MODELS
 
@@ -131,7 +131,7 @@ def _metrics(
     amplitude: float,
     params: Parameters,
     settings: Settings,
-    backend: str,
+    method: str,
 ) -> np.ndarray:
     """The metric of every value for each rail model, ``(len(excitations), len(values))``.
 
@@ -156,7 +156,7 @@ def _metrics(
         return case_batch_metrics(plan).reshape(len(excitations), len(values))
     return np.stack(
         [
-            _metrics_one(variable, values, ex, distribution, amplitude, params, settings, backend)
+            _metrics_one(variable, values, ex, distribution, amplitude, params, settings, method)
             for ex in excitations
         ]
     )
@@ -170,7 +170,7 @@ def _metrics_one(
     amplitude: float,
     params: Parameters,
     settings: Settings,
-    backend: str,
+    method: str,
 ) -> np.ndarray:
     """The metric of every value for one rail model (amplitude, velocity, spacing), through
     the engine interface (an amplitude sweep's record: :class:`sim.engines.batch.Basis`).
@@ -220,7 +220,7 @@ def _metrics_one(
             ptp = np.where(c >= 0.0, hi - lo, lo - hi)
             if np.all(np.isfinite(ptp)):  # else metric() says what is wrong
                 return ptp
-        basis = Basis.build(system, [sampled], t, x0=x0[None, :], backend=backend)
+        basis = Basis.build(system, [sampled], t, x0=x0[None, :], method=method)
         return basis.reduce(c[:, None], rows)
     shared = case_system(params, settings) if variable == "velocity" else None  # else spacing
     ps = _variants(params, variable, [v * scale for v in values])
@@ -304,14 +304,16 @@ def _warn_resolution(systems: list, settings: Settings) -> None:
         warnings.warn(msg, ResolutionWarning, stacklevel=3)
 
 
-def _resolve_backend(backend: str, n: int) -> str:
-    if backend == "auto":
+def _resolve_method(method: str, n: int) -> str:
+    if method == "auto":
         # By the sweep alone (not by what the process happens to have imported): the same call
         # gives the same bits in any process.
         return "lfilter" if n >= LFILTER_POINTS else "lapack"
-    if backend not in BACKENDS:
-        raise ValueError(f"engine must be 'auto' or one of {', '.join(BACKENDS)}, got {backend!r}")
-    return backend
+    if method not in RECURRENCES:
+        raise ValueError(
+            f"method must be 'auto' or one of {', '.join(RECURRENCES)}, got {method!r}"
+        )
+    return method
 
 
 def _prepare(variable, values, excitations, distribution, amplitude, params, settings):
@@ -341,7 +343,7 @@ def sweep(
     params: Parameters | None = None,
     settings: Settings | None = None,
     progress: Callable[[int], None] | None = None,
-    backend: str = "auto",
+    method: str = "auto",
     chunk: int = 16,
 ) -> Iterator[SweepPoint]:
     """Vary one quantity and stream the cabin's peak-to-peak metric.
@@ -360,8 +362,8 @@ def sweep(
         Record and metric choices.
     progress : callable, optional
         Called with the number of points done before each point is yielded.
-    backend : {"auto", "lapack", "lfilter"}
-        Recurrence engine of the solver for the one response of an amplitude sweep whose metric
+    method : {"auto", "lapack", "lfilter"}
+        The recurrences' algorithm for the one response of an amplitude sweep whose metric
         needs the whole record (weighted or windowed); every other sweep, and the literal metric
         of an amplitude sweep, run on the block engine (:mod:`sim.engines.block`), which has no
         such choice.  ``"auto"`` takes ``"lfilter"`` when the sweep has at least
@@ -378,12 +380,12 @@ def sweep(
     vals, params, settings = _prepare(
         variable, values, [excitation], distribution, amplitude, params, settings
     )
-    backend = _resolve_backend(backend, len(vals))
+    method = _resolve_method(method, len(vals))
     done = 0
     for i in range(0, len(vals), chunk):
         part = vals[i : i + chunk]
         m = _metrics(
-            variable, part, [excitation], distribution, amplitude, params, settings, backend
+            variable, part, [excitation], distribution, amplitude, params, settings, method
         )
         for v, mv in zip(part, m[0], strict=True):
             done += 1
@@ -400,11 +402,11 @@ def sweep_array(
     amplitude: float = 1e-3,
     params: Parameters | None = None,
     settings: Settings | None = None,
-    backend: str = "auto",
+    method: str = "auto",
 ) -> np.ndarray:
     """The metrics of :func:`sweep` as an array (same order as ``values``), in one batch."""
     return sweep_arrays(
-        variable, values, [excitation], distribution, amplitude, params, settings, backend
+        variable, values, [excitation], distribution, amplitude, params, settings, method
     )[0]
 
 
@@ -416,7 +418,7 @@ def sweep_arrays(
     amplitude: float = 1e-3,
     params: Parameters | None = None,
     settings: Settings | None = None,
-    backend: str = "auto",
+    method: str = "auto",
 ) -> np.ndarray:
     """:func:`sweep_array` of several rail models over the same values, ``(models, values)``.
 
@@ -438,5 +440,5 @@ def sweep_arrays(
         variable, values, excitations, distribution, amplitude, params, settings
     )
     # The engine by the number of points of one model's sweep: the bits of sweep_array.
-    backend = _resolve_backend(backend, len(vals))
-    return _metrics(variable, vals, excitations, distribution, amplitude, params, settings, backend)
+    method = _resolve_method(method, len(vals))
+    return _metrics(variable, vals, excitations, distribution, amplitude, params, settings, method)
