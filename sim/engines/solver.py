@@ -237,24 +237,32 @@ def sample_input(u: PiecewiseLinearLike, t: np.ndarray, h: float | None = None) 
         raise ValueError(
             f"the record [{t[0]}, {t[-1]}] s is not inside the input's knots [{T[0]}, {T[-1]}] s"
         )
-    # Value on the segment that contains each sample (right-continuous).
-    j = np.clip(np.searchsorted(T, t, side="right") - 1, 0, T.size - 2)
+    # Value on the segment that contains each sample (right-continuous): the samples come in
+    # runs, one per knot from the first sample at or after it, and run i lies on segment i - 1
+    # (clipped to the first and the last segment).
+    runs = np.diff(np.searchsorted(t, T), prepend=0, append=t.size)
+    seg = np.clip(np.arange(-1, T.size), 0, T.size - 2)
     dT = np.diff(T)
     seg_slope = (L[:, 1:] - R[:, :-1]) / dT
-    # (np.take along axis 1 gives C-ordered rows, as the row-wise products of the solver want,
-    # and is several times faster than fancy indexing [:, j], which returns Fortran order.)
-    slope = np.take(seg_slope, j, axis=1)
-    plus = np.take(R, j, axis=1) + slope * (t - T[j])
+    # (Both give C-ordered rows, as the row-wise products of the solver want, and are several
+    # times faster than fancy indexing [:, j], which returns Fortran order.)
+    if 8 * T.size < t.size:  # long runs (few knots): each segment's column repeated
+        slope = np.repeat(seg_slope[:, seg], runs, axis=1)
+        R_j, T_j = np.repeat(R[:, seg], runs, axis=1), np.repeat(T[seg], runs)
+    else:  # short runs: the segment of each sample taken
+        j = np.repeat(seg, runs)
+        slope, R_j, T_j = np.take(seg_slope, j, axis=1), np.take(R, j, axis=1), T[j]
+    plus = R_j + slope * (t - T_j)
     minus = plus.copy()
 
     g = np.rint((T - t[0]) / h).astype(np.int64)
     inside = (g >= 0) & (g < t.size)
     on_grid = inside & (np.abs(T - t[np.clip(g, 0, t.size - 1)]) <= tol)
     kk = np.flatnonzero(on_grid)
-    plus[:, g[kk]] = R[:, kk]
-    minus[:, g[kk]] = L[:, kk]
+    plus[:, g[kk]] = R.take(kk, axis=1)  # (take: C-ordered, faster than R[:, kk])
+    minus[:, g[kk]] = L.take(kk, axis=1)
     has_next = kk + 1 < T.size
-    slope[:, g[kk[has_next]]] = seg_slope[:, kk[has_next]]
+    slope[:, g[kk[has_next]]] = seg_slope.take(kk[has_next], axis=1)
 
     # Knots strictly inside an interval cut it into sub-intervals.
     idx = np.flatnonzero(~on_grid & (T > t[0]) & (T < t[-1]))
