@@ -611,7 +611,7 @@ def rail_inputs(
 
     # Default: the channel is continuous at the knot, evaluate its profile there.
     s = offsets[:, None] + v0 * knots[None, :]
-    left = signs[:, None] * np.vstack([prof.value(s[c]) for c in range(4)])
+    left = signs[:, None] * prof.value(s.ravel()).reshape(s.shape)  # (one call: elementwise)
     right = left.copy()
     # Exact limits at each channel's own knots (first knot of a merged cluster gives the left
     # limit, the last one the right limit).
