@@ -71,8 +71,8 @@ def test_what_is_kept_is_read_only():
     clear_case_caches()
     response(P, "stepped", "unilateral", 1e-3, s)
     system, _ = run._system_of(tuple(P.kernel_args()), s.height, s.fs)
-    u, sampled = run._inputs_of(P, "stepped", "unilateral", 1e-3, s)
-    for a in (system.A, system.B, system.C, u.t, u.left, sampled.plus, sampled.slope):
+    u, sampled, t = run._inputs_of(P, "stepped", "unilateral", 1e-3, s)
+    for a in (system.A, system.B, system.C, u.t, u.left, sampled.plus, sampled.slope, t):
         with pytest.raises(ValueError):
             a[..., 0] = 1.0
 

@@ -511,74 +511,100 @@ def bench_hertz() -> dict:
     return out
 
 
+def _rounds(variants: dict, rounds: int = 25, number: int = 3) -> dict[str, float]:
+    """Each variant's best time [s] a call: in each of ``rounds`` rounds every variant in turn
+    runs ``number`` calls in a row; the minimum over the rounds of their mean.  The variants are
+    timed side by side, so a change in the machine's load between them moves all of them."""
+    best = dict.fromkeys(variants, float("inf"))
+    for _ in range(rounds):
+        for name, f in variants.items():
+            t0 = time.perf_counter()
+            for _ in range(number):
+                f()
+            best[name] = min(best[name], (time.perf_counter() - t0) / number)
+    return best
+
+
 def bench_public_call() -> dict:
     """``elevib.sim.response`` with nothing prebuilt against its engine and python-control.
 
     The same 20 s case at 1 kHz (stepped rail, unilateral, Table 1, ``a_h``) three ways, side by
-    side in this process: the engine alone (``simulate`` of a prebuilt system and sampled
-    input), the public call (which builds the system, the rails and their samples, and returns
-    the last state too), and python-control's ``forced_response`` on the same state space and
-    inputs (when the ``control`` extra is installed).  Aim: the public call within 1.5x of its
-    engine (``lapack``, its default) and at least 25x faster than ``forced_response``.
+    side in this process: the engine alone, the public call, and python-control's
+    ``forced_response`` on the same state space and inputs (when the ``control`` extra is
+    installed).  Aim: the public call within 1.5x of its engine, for both recurrences, and at
+    least 25x faster than ``forced_response``.
+
+    *The engine for the same case* is :func:`sim.engines.solver.simulate` given everything the
+    case needs prebuilt (the system with its modal form, the sampled rails, the start state) and
+    asked for what the public call returns: the same outputs and, as the public call's default
+    (``final_state=True``), the last state (``engine_final``).  ``engine`` is the engine without
+    the last state, the pair of the public call with ``final_state=False`` (``public_nofinal``).
 
     The public call keeps the last systems and sampled rails it built
     (:func:`sim.cases.run.clear_case_caches`), so a loop over cases that share the elevator or
-    the rails builds them once; ``public_cold`` empties those caches before every call (the
-    first call of a case), and ``engine_final`` is the engine asked for the last state too, as
-    the public call's default asks.
+    the rails builds them once (``public``); ``public_cold`` and ``public_cold_nofinal`` empty
+    those caches before every call: the first call of a case, which builds the system, its
+    modes, the rails and their samples.  All variants are timed in interleaved rounds
+    (:func:`_rounds`).
     """
     from elevib.sim import Settings, load_parameters, response
-    from elevib.sim.cases.run import case_inputs, case_system, clear_case_caches
+    from elevib.sim.cases.run import case_inputs, case_system, clear_case_caches, initial_state
     from elevib.sim.engines.solver import simulate, time_grid
 
     p, s = load_parameters(), Settings()
+    case = (p, "stepped", "unilateral", 1e-3)
     sys_ = case_system(p, s)
-    _, sampled = case_inputs(p, "stepped", "unilateral", 1e-3, s)
+    u, sampled = case_inputs(*case, s)
     t = time_grid(s.duration, s.fs)
+    x0 = initial_state(sys_, u, p, "stepped", s)
     row = sys_.output_index("a_h")
-    out = {}
-    for method in ("lapack", "lfilter"):
-        out[f"engine_{method}_s"] = _best(
-            lambda e=method: simulate(sys_, sampled, t, outputs="a_h", final_state=False, method=e),
-            repeat=9,
-        )
-        out[f"engine_final_{method}_s"] = _best(
-            lambda e=method: simulate(sys_, sampled, t, outputs="a_h", method=e), repeat=9
-        )
-        out[f"public_{method}_s"] = _best(
-            lambda e=method: response(p, "stepped", "unilateral", 1e-3, Settings(), method=e),
-            repeat=9,
-        )
 
-        def cold(e=method):  # nothing kept from an earlier call: system, modes, rails built
-            clear_case_caches()
-            return response(p, "stepped", "unilateral", 1e-3, Settings(), method=e)
+    def cold(**kw):  # nothing kept from an earlier call: system, modes, rails built
+        clear_case_caches()
+        return response(*case, Settings(), **kw)
 
-        out[f"public_cold_{method}_s"] = _best(cold, repeat=9)
+    variants = {}
+    for m in ("lapack", "lfilter"):
+        variants |= {
+            f"engine_{m}": lambda m=m: simulate(
+                sys_, sampled, t, x0=x0, outputs="a_h", final_state=False, method=m
+            ),
+            f"engine_final_{m}": lambda m=m: simulate(
+                sys_, sampled, t, x0=x0, outputs="a_h", method=m
+            ),
+            f"public_{m}": lambda m=m: response(*case, Settings(), method=m),
+            f"public_cold_{m}": lambda m=m: cold(method=m),
+            f"public_cold_nofinal_{m}": lambda m=m: cold(method=m, final_state=False),
+        }
+    out = {f"{k}_s": v for k, v in _rounds(variants).items()}
+    for m in ("lapack", "lfilter"):
         for key in ("public", "public_cold"):
-            out[f"{key}_over_engine_{method}"] = (
-                out[f"{key}_{method}_s"] / out[f"engine_{method}_s"]
-            )
+            out[f"{key}_over_engine_{m}"] = out[f"{key}_{m}_s"] / out[f"engine_final_{m}_s"]
+        out[f"public_cold_nofinal_over_engine_{m}"] = (
+            out[f"public_cold_nofinal_{m}_s"] / out[f"engine_{m}_s"]
+        )
     try:
         import control
     except ImportError:
         return out
     ss = control.ss(sys_.A, sys_.B, sys_.C[row], sys_.D[row])
-    u = sampled.plus
 
     def with_control():
-        return control.forced_response(ss, T=t, U=u).outputs
+        return control.forced_response(ss, T=t, U=sampled.plus).outputs
 
     # The values on the cabin displacement x (no feed-through of u or u', which a control
     # StateSpace cannot hold): control interpolates the samples linearly, elevib takes each
     # rail jump at its instant, so they differ only next to the jumps.
     ix = sys_.output_index("x")
-    y = control.forced_response(control.ss(sys_.A, sys_.B, sys_.C[ix], sys_.D[ix]), T=t, U=u)
-    ref = response(p, "stepped", "unilateral", 1e-3, s, outputs="x")["x"]
+    y = control.forced_response(
+        control.ss(sys_.A, sys_.B, sys_.C[ix], sys_.D[ix]), T=t, U=sampled.plus
+    )
+    ref = response(*case, s, outputs="x")["x"]
     y = np.atleast_2d(y.outputs)[0]
     out["control_forced_response_s"] = _best(with_control, repeat=3)
     out["control_max_difference_rel_x"] = float(np.max(np.abs(y - ref)) / np.max(np.abs(ref)))
-    out["control_over_public"] = out["control_forced_response_s"] / out["public_lapack_s"]
+    # against the public call with nothing kept: the call a python-control user would replace
+    out["control_over_public"] = out["control_forced_response_s"] / out["public_cold_lapack_s"]
     return out
 
 

@@ -33,20 +33,26 @@ def print_table(r: dict) -> None:
         c = r["public"]
         for e in ("lapack", "lfilter"):
             lines.append(
-                f"| elevib.sim.response, the same case again ({e}) | "
-                f"{c[f'public_{e}_s'] * 1e3:.2f} ms = {c[f'public_over_engine_{e}']:.2f}x its "
-                f"engine ({c[f'engine_{e}_s'] * 1e3:.2f} ms; with the last state "
-                f"{c[f'engine_final_{e}_s'] * 1e3:.2f} ms) | <= 1.5x |"
-            )
-            lines.append(
                 f"| elevib.sim.response, nothing kept ({e}) | "
                 f"{c[f'public_cold_{e}_s'] * 1e3:.2f} ms = "
-                f"{c[f'public_cold_over_engine_{e}']:.2f}x its engine | |"
+                f"{c[f'public_cold_over_engine_{e}']:.2f}x its engine asked for the same outputs "
+                f"and the last state ({c[f'engine_final_{e}_s'] * 1e3:.2f} ms) | <= 1.5x |"
+            )
+            lines.append(
+                f"| the same, final_state=False ({e}) | "
+                f"{c[f'public_cold_nofinal_{e}_s'] * 1e3:.2f} ms = "
+                f"{c[f'public_cold_nofinal_over_engine_{e}']:.2f}x the engine without it "
+                f"({c[f'engine_{e}_s'] * 1e3:.2f} ms) | |"
+            )
+            lines.append(
+                f"| elevib.sim.response, the same case again ({e}) | "
+                f"{c[f'public_{e}_s'] * 1e3:.2f} ms = {c[f'public_over_engine_{e}']:.2f}x its "
+                "engine | |"
             )
         if "control_over_public" in c:
             lines.append(
                 f"| python-control forced_response, same case | "
-                f"{c['control_forced_response_s'] * 1e3:.1f} ms: the public call is "
+                f"{c['control_forced_response_s'] * 1e3:.1f} ms: the public call (nothing kept) is "
                 f"{c['control_over_public']:.0f}x faster (x differs by "
                 f"{c['control_max_difference_rel_x']:.1e}) | >= 25x |"
             )

@@ -152,8 +152,9 @@ def check_budget(
 
 def _streams_smooth(excitation: str, settings: Settings) -> bool:
     """Whether a case's rail is smooth and its record long: its inputs are made block by block."""
-    smooth = getattr(make_profile(excitation, 1.0, 1.0, settings.period), "smooth", False)
-    return smooth and samples(settings.duration, settings.fs) > STREAM_BLOCK
+    if samples(settings.duration, settings.fs) <= STREAM_BLOCK:
+        return False
+    return getattr(make_profile(excitation, 1.0, 1.0, settings.period), "smooth", False)
 
 
 @dataclass(frozen=True)
@@ -397,7 +398,8 @@ def response(
         warnings.warn(msg, ResolutionWarning, stacklevel=2)
     if inputs is None and (msg := rail_resolution_check(params, excitation, settings)):
         warnings.warn(msg, ResolutionWarning, stacklevel=2)
-    t = time_grid(settings.duration, settings.fs)
+    long_record = samples(settings.duration, settings.fs) > STREAM_BLOCK
+    t = None  # the record's time grid, made once
     if inputs is None and _streams_smooth(excitation, settings):
         # A long record of a smooth rail: the solver makes its inputs block by block; the
         # initial state needs them only at t = 0 (or over one period).
@@ -406,15 +408,17 @@ def response(
         if settings.initial_state == "periodic":
             start = max(start, temporal_period(params, excitation, settings))
         u = sampled.window(0.0, start)
-    elif inputs is None and t.size > STREAM_BLOCK:
+    elif inputs is None and long_record:
         # A long record is streamed by the solver from the knots (nothing sampled is kept).
         u = case_rails(params, excitation, distribution, amplitude, settings)
         sampled = u
     elif inputs is None:
-        kept = _inputs_of if _hashable(params, settings) else case_inputs
-        u, sampled = kept(params, excitation, distribution, amplitude, settings)
+        kept = _inputs_of if _hashable(params, settings) else _case_inputs
+        u, sampled, t = kept(params, excitation, distribution, amplitude, settings)
     else:
         u, sampled = inputs
+    if t is None:
+        t = time_grid(settings.duration, settings.fs)
     x0 = initial_state(system, u, params, excitation, settings)
     r = simulate(system, sampled, t, x0=x0, outputs=outputs, final_state=final_state, method=method)
     if not np.all(np.isfinite(r.y)):
@@ -455,18 +459,18 @@ def _system_of(args: tuple[float, ...], height: float, fs: float) -> tuple[Linea
 def _inputs_of(
     params: Parameters, excitation: str, distribution: str, amplitude: float, settings: Settings
 ) -> tuple:
-    """:func:`case_rails` of a case and its samples on the record's grid, kept.
+    """:func:`case_rails` of a case, its samples on the record's grid and the grid, kept.
 
-    Safe to keep: both are pure functions of the frozen (hashable) arguments, the knots are
+    Safe to keep: all three are pure functions of the frozen (hashable) arguments, the knots are
     stored read-only (:class:`~elevib.sim.rails.excitation.PiecewiseLinear`) and so are the
-    sampled arrays here; :func:`response` hands them only to the initial state and the solver,
-    which read them.
+    sampled arrays and the grid here; :func:`response` hands them only to the initial state and
+    the solver, which read them.
     """
-    u = case_rails(params, excitation, distribution, amplitude, settings)
-    sampled = sample_input(u, time_grid(settings.duration, settings.fs))
+    u, sampled, t = _case_inputs(params, excitation, distribution, amplitude, settings)
     for name in ("plus", "minus", "slope", "sub_k", "sub_a", "sub_b", "sub_start", "sub_end"):
         getattr(sampled, name).flags.writeable = False
-    return u, sampled
+    t.flags.writeable = False
+    return u, sampled, t
 
 
 def _hashable(*keys) -> bool:
@@ -492,8 +496,14 @@ def case_inputs(
     params: Parameters, excitation: str, distribution: str, amplitude: float, settings: Settings
 ) -> tuple:
     """The rail inputs of a case and their resolution on the record's time grid."""
+    return _case_inputs(params, excitation, distribution, amplitude, settings)[:2]
+
+
+def _case_inputs(params, excitation, distribution, amplitude, settings) -> tuple:
+    """:func:`case_inputs` and the record's time grid."""
     u = case_rails(params, excitation, distribution, amplitude, settings)
-    return u, sample_input(u, time_grid(settings.duration, settings.fs))
+    t = time_grid(settings.duration, settings.fs)
+    return u, sample_input(u, t), t
 
 
 def case_rails(
