@@ -90,7 +90,7 @@ def rail_knots(params: Parameters, excitation: str, settings: Settings, t_end: f
     if getattr(prof, "smooth", False):
         return samples(t_end, settings.fs) + 8
     lam = settings.period or DEFAULT_PERIODS[excitation] * params.delta_l
-    per_period = max(len(prof.knots(0.0, lam * (1 - 1e-9))), 1)
+    per_period = len(prof.phases)  # (the knots of one period [0, lam): one a phase)
     if settings.rise != "step" and excitation in STEPPED_MODELS:
         per_period *= ARC_SEGMENTS + 1  # each jump of the envelope: an arc of straight pieces
     return 4 * (per_period * (params.v0 * t_end / lam + 3) + 2)

@@ -144,7 +144,7 @@ class PiecewiseLinear:
             right = right[None, :]
         if t.ndim != 1 or t.size < 2:
             raise ValueError(f"PiecewiseLinear: t must be 1-D with >= 2 knots, got shape {t.shape}")
-        if not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0):
+        if not np.all(np.isfinite(t)) or np.any((dt := np.diff(t)) <= 0):
             raise ValueError("PiecewiseLinear: t must be finite and strictly increasing")
         for name, a in (("left", left), ("right", right)):
             if a.ndim != 2 or a.shape[1] != t.size:
@@ -157,7 +157,7 @@ class PiecewiseLinear:
             raise ValueError(
                 f"PiecewiseLinear: left {left.shape} and right {right.shape} differ in shape"
             )
-        slopes = (left[:, 1:] - right[:, :-1]) / np.diff(t)
+        slopes = (left[:, 1:] - right[:, :-1]) / dt
         for name, a in (("t", t), ("left", left), ("right", right), ("_slopes", slopes)):
             a.flags.writeable = False
             object.__setattr__(self, name, a)
@@ -311,10 +311,9 @@ class PeriodicPiecewiseLinear:
         n = np.arange(math.floor(s0 / self.period) - 1, math.ceil(s1 / self.period) + 1)
         ph = np.asarray(self.phases)
         pos = ((n[:, None] + ph[None, :]) * self.period).ravel()
-        left = np.tile(np.asarray(self.left, dtype=float), n.size)
-        right = np.tile(np.asarray(self.right, dtype=float), n.size)
-        keep = (pos >= s0) & (pos <= s1)
-        return pos[keep], left[keep], right[keep]
+        keep = np.flatnonzero((pos >= s0) & (pos <= s1))
+        k = keep % ph.size  # the phase of each kept knot
+        return pos[keep], np.asarray(self.left, float)[k], np.asarray(self.right, float)[k]
 
 
 def triangular(amplitude: float, period: float) -> PeriodicPiecewiseLinear:
@@ -533,7 +532,8 @@ def _merge_times(times: np.ndarray, priority: np.ndarray, tol: float):
     cluster = np.cumsum(np.concatenate(([True], np.diff(t_sorted) > tol))) - 1
     # within each cluster: lowest priority number first, then earliest time
     best = np.lexsort((t_sorted, priority[order], cluster))
-    _, first = np.unique(cluster[best], return_index=True)
+    c = cluster[best]  # sorted: each cluster's first entry where it changes
+    first = np.flatnonzero(np.concatenate(([True], c[1:] != c[:-1])))
     rep = t_sorted[best[first]]
     index = np.empty(times.size, dtype=int)
     index[order] = cluster
