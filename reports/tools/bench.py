@@ -561,7 +561,7 @@ def bench_public_call() -> dict:
 
     def cold(**kw):  # nothing kept from an earlier call: system, modes, rails built
         clear_case_caches()
-        return response(*case, Settings(), **kw)
+        return response(*case, s, **kw)
 
     variants = {}
     for m in ("lapack", "lfilter"):
@@ -572,7 +572,7 @@ def bench_public_call() -> dict:
             f"engine_final_{m}": lambda m=m: simulate(
                 sys_, sampled, t, x0=x0, outputs="a_h", method=m
             ),
-            f"public_{m}": lambda m=m: response(*case, Settings(), method=m),
+            f"public_{m}": lambda m=m: response(*case, s, method=m),
             f"public_cold_{m}": lambda m=m: cold(method=m),
             f"public_cold_nofinal_{m}": lambda m=m: cold(method=m, final_state=False),
         }

@@ -246,13 +246,18 @@ def sample_input(u: PiecewiseLinearLike, t: np.ndarray, h: float | None = None) 
     seg_slope = (L[:, 1:] - R[:, :-1]) / dT
     # (Both give C-ordered rows, as the row-wise products of the solver want, and are several
     # times faster than fancy indexing [:, j], which returns Fortran order.)
-    if 8 * T.size < t.size:  # long runs (few knots): each segment's column repeated
+    if not (seg_slope.view(np.int64).any() or runs[0] or np.signbit(t[0])):
+        # Every slope +0.0 (a stepped or pulsed rail) and every t - T_j >= +0.0: the products
+        # are +0.0, so each sample is its segment's R + 0.0.
+        slope, plus = np.zeros((L.shape[0], t.size)), np.repeat(R[:, seg] + 0.0, runs, axis=1)
+    elif 8 * T.size < t.size:  # long runs (few knots): each segment's column repeated
         slope = np.repeat(seg_slope[:, seg], runs, axis=1)
         R_j, T_j = np.repeat(R[:, seg], runs, axis=1), np.repeat(T[seg], runs)
+        plus = R_j + slope * (t - T_j)
     else:  # short runs: the segment of each sample taken
         j = np.repeat(seg, runs)
         slope, R_j, T_j = np.take(seg_slope, j, axis=1), np.take(R, j, axis=1), T[j]
-    plus = R_j + slope * (t - T_j)
+        plus = R_j + slope * (t - T_j)
     minus = plus.copy()
 
     g = np.rint((T - t[0]) / h).astype(np.int64)
