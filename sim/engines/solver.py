@@ -271,10 +271,14 @@ def sample_input(u: PiecewiseLinearLike, t: np.ndarray, h: float | None = None) 
 
     # Knots strictly inside an interval cut it into sub-intervals.
     idx = np.flatnonzero(~on_grid & (T > t[0]) & (T < t[-1]))
+    if idx.size == 0:  # every knot on the grid: no sub-intervals
+        none = np.zeros(0)
+        cut = np.zeros((L.shape[0], 0))
+        return SampledInput(plus, minus, slope, np.zeros(0, np.int64), none, none, cut, cut)
     ks = np.floor((T[idx] - t[0]) / h).astype(np.int64)
-    first = np.r_[True, ks[1:] != ks[:-1]] if idx.size else np.zeros(0, bool)
-    last = np.r_[ks[1:] != ks[:-1], True] if idx.size else np.zeros(0, bool)
-    prev = np.r_[0, idx[:-1]] if idx.size else idx
+    first = np.r_[True, ks[1:] != ks[:-1]]
+    last = np.r_[ks[1:] != ks[:-1], True]
+    prev = np.r_[0, idx[:-1]]
     # One sub-interval ending at each interior knot ...
     a1 = np.where(first, t[ks], T[prev])
     s1 = np.where(first[None, :], plus[:, ks], R[:, prev])
