@@ -290,9 +290,9 @@ class PeriodicPiecewiseLinear:
             raise ValueError(f"{self.name}: left and right need one value per phase")
 
     def _shape(self, phase: np.ndarray) -> np.ndarray:
-        ph = np.append(np.asarray(self.phases), 1.0)
+        ph = np.array([*self.phases, 1.0])
         start = np.asarray(self.right)
-        end = np.roll(np.asarray(self.left), -1)
+        end = np.array([*self.left[1:], self.left[0]])  # left rolled by one
         k = np.clip(np.searchsorted(ph, phase, side="right") - 1, 0, len(self.phases) - 1)
         frac = (phase - ph[k]) / (ph[k + 1] - ph[k])
         return start[k] + (end[k] - start[k]) * frac
