@@ -609,9 +609,12 @@ def rail_inputs(
         prio.append(np.full(grid.size, 2, dtype=int))
     knots, index = _merge_times(np.concatenate(times), np.concatenate(prio), _MERGE_TOL)
 
-    # Default: the channel is continuous at the knot, evaluate its profile there.
-    s = offsets[:, None] + v0 * knots[None, :]
-    left = signs[:, None] * prof.value(s.ravel()).reshape(s.shape)  # (one call: elementwise)
+    # Default: the channel is continuous at the knot, evaluate its profile there: in one call,
+    # once for each offset (the two shoes at one height share theirs).
+    offs = sorted(set(offsets.tolist()))  # (0 and L: no signed zero to tell apart)
+    s = np.array(offs)[:, None] + v0 * knots[None, :]
+    which = [offs.index(o) for o in offsets.tolist()]
+    left = signs[:, None] * prof.value(s.ravel()).reshape(s.shape)[which]
     right = left.copy()
     # Exact limits at each channel's own knots (first knot of a merged cluster gives the left
     # limit, the last one the right limit).
