@@ -244,9 +244,17 @@ def sample_input(u: PiecewiseLinearLike, t: np.ndarray, h: float | None = None) 
     seg = np.clip(np.arange(-1, T.size), 0, T.size - 2)
     dT = np.diff(T)
     seg_slope = (L[:, 1:] - R[:, :-1]) / dT
-    # (Both give C-ordered rows, as the row-wise products of the solver want, and are several
+    g = np.rint((T - t[0]) / h).astype(np.int64)
+    inside = (g >= 0) & (g < t.size)
+    on_grid = inside & (np.abs(T - t[np.clip(g, 0, t.size - 1)]) <= tol)
+    kk = np.flatnonzero(on_grid)
+    # (All give C-ordered rows, as the row-wise products of the solver want, and are several
     # times faster than fancy indexing [:, j], which returns Fortran order.)
-    if not (seg_slope.view(np.int64).any() or runs[0] or np.signbit(t[0])):
+    every = kk.size == t.size and np.array_equal(g[kk], np.arange(t.size))
+    if every:  # one knot on each sample (a smooth rail on its grid): the knots' own values
+        plus, minus = R.take(kk, axis=1), L.take(kk, axis=1)
+        slope = seg_slope.take(np.minimum(kk, T.size - 2), axis=1)
+    elif not (seg_slope.view(np.int64).any() or runs[0] or np.signbit(t[0])):
         # Every slope +0.0 (a stepped or pulsed rail) and every t - T_j >= +0.0: the products
         # are +0.0, so each sample is its segment's R + 0.0.
         slope, plus = np.zeros((L.shape[0], t.size)), np.repeat(R[:, seg] + 0.0, runs, axis=1)
@@ -258,16 +266,12 @@ def sample_input(u: PiecewiseLinearLike, t: np.ndarray, h: float | None = None) 
         j = np.repeat(seg, runs)
         slope, R_j, T_j = np.take(seg_slope, j, axis=1), np.take(R, j, axis=1), T[j]
         plus = R_j + slope * (t - T_j)
-    minus = plus.copy()
-
-    g = np.rint((T - t[0]) / h).astype(np.int64)
-    inside = (g >= 0) & (g < t.size)
-    on_grid = inside & (np.abs(T - t[np.clip(g, 0, t.size - 1)]) <= tol)
-    kk = np.flatnonzero(on_grid)
-    plus[:, g[kk]] = R.take(kk, axis=1)  # (take: C-ordered, faster than R[:, kk])
-    minus[:, g[kk]] = L.take(kk, axis=1)
-    has_next = kk + 1 < T.size
-    slope[:, g[kk[has_next]]] = seg_slope.take(kk[has_next], axis=1)
+    if not every:  # the knots on the grid give their own values there
+        minus = plus.copy()
+        plus[:, g[kk]] = R.take(kk, axis=1)
+        minus[:, g[kk]] = L.take(kk, axis=1)
+        has_next = kk + 1 < T.size
+        slope[:, g[kk[has_next]]] = seg_slope.take(kk[has_next], axis=1)
 
     # Knots strictly inside an interval cut it into sub-intervals.
     idx = np.flatnonzero(~on_grid & (T > t[0]) & (T < t[-1]))
