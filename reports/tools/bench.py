@@ -537,8 +537,10 @@ def bench_public_call() -> dict:
     *The engine for the same case* is :func:`sim.engines.solver.simulate` given everything the
     case needs prebuilt (the system with its modal form, the sampled rails, the start state) and
     asked for what the public call returns: the same outputs and, as the public call's default
-    (``final_state=True``), the last state (``engine_final``).  ``engine`` is the engine without
-    the last state, the pair of the public call with ``final_state=False`` (``public_nofinal``).
+    (``final_state=True``), the last state (``engine_final``): ``public_cold_over_engine_*`` and
+    ``public_over_engine_*`` are over ``engine_final``.  ``engine`` is the engine without the
+    last state, the pair of the public call with ``final_state=False``
+    (``public_cold_nofinal_over_engine_*``).
 
     The public call keeps the last systems and sampled rails it built
     (:func:`sim.cases.run.clear_case_caches`), so a loop over cases that share the elevator or

@@ -355,7 +355,8 @@ def response(
     system : LinearSystem, optional
         A prebuilt system for ``params`` and ``settings.height`` (saves its construction).
     final_state : bool
-        Whether to return the state at the last sample.
+        Whether to return the state at the last sample (one more pass over the record, about a
+        third of the solver's time for one output: ``False`` when it is not needed).
     method : {"lapack", "lfilter", "expm"}
         The solver's method (:data:`sim.engines.solver.METHODS`).
     inputs : tuple (PiecewiseLinear, SampledInput), optional
@@ -370,10 +371,11 @@ def response(
     -----
     What the call builds when it is not given is kept for the next calls: the last
     :data:`SYSTEM_CACHE` systems (with their modal forms and resolution messages, keyed by the
-    kernel arguments, the height and ``fs``) and the last :data:`INPUT_CACHE` sampled rails
-    (keyed by the parameters, the case and the settings), all read-only; a loop over cases of
-    one car, or over cars on one rail, builds each once.  The numbers are those of a call that
-    builds everything (``tests/test_public_call.py``); :func:`clear_case_caches` empties them.
+    kernel arguments, the height and ``fs``) and the last :data:`INPUT_CACHE` sampled rails with
+    their time grid (keyed by the parameters, the case and the settings), all read-only; a loop
+    over cases of one car, or over cars on one rail, builds each once.  The numbers are those of
+    a call that builds everything (``tests/test_public_call.py``); :func:`clear_case_caches`
+    empties them.
 
     Examples
     --------
@@ -431,8 +433,8 @@ def response(
 
 #: How many systems (with their modal forms and resolution messages) and how many sampled rail
 #: inputs :func:`response` keeps.  A system is a few kB; one sampled input of a record that is not
-#: streamed (at most :data:`~elevib.sim.engines.solver.STREAM_BLOCK` samples) at most 3.2 MB, so
-#: the inputs' cache holds at most about 13 MB.
+#: streamed (at most :data:`~elevib.sim.engines.solver.STREAM_BLOCK` samples) with its time grid
+#: at most 3.5 MB, so the inputs' cache holds at most about 14 MB.
 SYSTEM_CACHE, INPUT_CACHE = 32, 4
 
 
