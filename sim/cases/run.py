@@ -355,8 +355,9 @@ def response(
     system : LinearSystem, optional
         A prebuilt system for ``params`` and ``settings.height`` (saves its construction).
     final_state : bool
-        Whether to return the state at the last sample (one more pass over the record, about a
-        third of the solver's time for one output: ``False`` when it is not needed).
+        Whether to return the state at the last sample (one more pass over the record: for one
+        output a quarter to two fifths of the solver's time, ``make bench``; ``False`` when it
+        is not needed).
     method : {"lapack", "lfilter", "expm"}
         The solver's method (:data:`sim.engines.solver.METHODS`).
     inputs : tuple (PiecewiseLinear, SampledInput), optional
