@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
+from mp_truth import rounding_bound
 
 from elevib.sim.cases.run import (
     EXCITATIONS,
@@ -23,17 +24,21 @@ from elevib.sim.model.params import load_parameters
 P = load_parameters()
 S = Settings(duration=2.5, fs=400.0)
 T = time_grid(S.duration, S.fs)
-#: Relative to the exact response's range (max - min).  Not the 1e-12 asked for: on random
-#: cases the exact solver (method "modal", lapack), its lfilter twin, the block engine and the
-#: state-space discretisation (method "expm") differ from each other by up to 5e-11 of the range
-#: over these 1000 samples, no one of them closer to the others (measured: k2 = 580 N/mm,
-#: c2 = 2213 N s/m, 0.76 m/s, a sinusoidal rail from the periodic start: block - exact 3.6e-11,
-#: exact - expm 4.9e-11, block - expm 5.3e-11, lfilter - lapack 1.5e-11).  The cabin's
-#: acceleration there is a small difference of modal contributions far larger than it, each
-#: exact to its own rounding; and for slowly turning, lightly damped modes the solver's real
-#: second-order recurrence amplifies rounding by about 1 / sin(h omega) (Table 1 over 20 s at
-#: 1 kHz: exact - expm 2.3e-12, block - expm 4e-14).  So 1e-12 is not a property of the
-#: reference itself; the backends are held to its own spread, with a margin of two.
+#: What float64 resolves of a response, measured against an mpmath truth of the same
+#: discretisation (tests/test_conformance.py, tests/mp_truth.py): every engine is within 1e-12 of
+#: the range on the Table 1 cases from rest (at most 1.3e-13), but not on every case: the modal
+#: engines inherit the float64 eigen-decomposition's rounding, times the cancellation ratio (modal
+#: parts / range: about 1000 at k2 = 580 N/mm, c2 = 2213 N s/m, 0.76 m/s, a sinusoidal rail from
+#: the periodic start, where block - truth is 2.6e-11 and exact - truth 3.6e-11), and the
+#: solver's real second-order recurrence (exact and recurrence backends) amplifies rounding by
+#: about 1 / sin(h omega) of its slow modes, N times over for undamped shoes; expm is the closest
+#: to the truth (2.3e-12 there).  So each random case is held to a tolerance of its own
+#: (:func:`_tolerances`): twice ``rounding_bound`` (each engine within it of the truth, proved on
+#: named cases in tests/test_conformance.py), and never tighter than FLOOR of the range.
+FLOOR = 1e-12
+#: The tests of other things than the conformance (restricted plans, cross batches, the planner)
+#: hold the engines to the spread measured among them before the bound: 5e-11 of the range at
+#: most over these 1000 samples, with a margin of two.
 TOL = 1e-10
 
 
@@ -86,22 +91,19 @@ def _worst(got, ref, scale=None):
     return float(np.max(np.max(np.abs(got - ref), axis=1) / scale))
 
 
-def _scales(cases, systems, inputs, output, ref):
-    """The range of each exact response, or, when larger, a thousandth of its feed-through
-    ``D u + E u'`` or of the range of the same case on the rails of one side
-    (``"unilateral"``, which move every coordinate): a response that is a difference of parts
-    far larger than itself (a shoe force following a slow rail; the cabin's sway or turn on
-    rails that cancel, zero but for rounding) is exact to the rounding of its parts, not of
-    itself."""
-    one_side = [(*c[:6], "unilateral", *c[7:]) for c in cases]
-    sp, ip, xp = _cases(one_side, output)
-    in_phase = np.ptp(_exact(sp, ip, xp, output), axis=1)
-    out = []
-    for s, u, r, q in zip(systems, inputs, ref, in_phase, strict=True):
-        row = int(s.output_index(output)[0])
-        part = np.max(np.abs(s.D[row] @ u.plus + s.E[row] @ u.slope))
-        out.append(max(np.ptp(r), 1e-3 * part, 1e-3 * q))
-    return np.array(out)
+def _tolerances(systems, inputs, x0, output, ref):
+    """The largest error each case may have against the exact response (absolute, in the
+    output's units): ``2 rounding_bound`` (both within the bound of the truth), at least
+    ``FLOOR`` of the range."""
+    bound = np.array(
+        [rounding_bound(s, u, T, x, output) for s, u, x in zip(systems, inputs, x0, strict=True)]
+    )
+    return np.maximum(FLOOR * np.ptp(ref, axis=1), 2.0 * bound)
+
+
+def _within(got, ref, tol) -> bool:
+    """Every case's largest error within its own tolerance ``tol`` (B,)."""
+    return bool(np.all(np.max(np.abs(got - ref), axis=1) <= tol))
 
 
 OUTPUTS = ["a_h", "x", "theta_ddot", "x3", "F1", "F4"]
@@ -115,22 +117,23 @@ OUTPUTS = ["a_h", "x", "theta_ddot", "x3", "F1", "F4"]
 )
 def test_every_backend_gives_the_exact_responses(cases, output, start):
     """Full responses and extremes of random cases (parameters within sim.limits' ranges, every
-    rail model and distribution, from rest and from a steady start) by every backend, within
-    :data:`TOL` of the exact response's range."""
+    rail model and distribution, from rest and from a steady start) by every backend, each case
+    within its own tolerance (:func:`_tolerances`: twice the rounding bound, at least
+    :data:`FLOOR` of the range)."""
     systems, inputs, x0 = _cases(cases, output)
     ref = _exact(systems, inputs, x0, output)
     assume(np.all(np.ptp(ref, axis=1) > 0))  # not a response of exact zeros
-    scale = _scales(cases, systems, inputs, output, ref)
+    tol = _tolerances(systems, inputs, x0, output, ref)
     ext_ref = np.stack((ref[:, start:].max(axis=1), ref[:, start:].min(axis=1)), axis=1)
     full = Batch.of(systems, inputs, T, x0=x0, output=output)
     ext = Batch.of(systems, inputs, T, x0=x0, output=output, extremes=start)
     lapack = Batch.of(systems, inputs, T, x0=x0, output=output, method="lapack")
     for name in BACKENDS:
         for b in (full, lapack):
-            assert _worst(responses(b, backend=name), ref, scale) <= TOL, name
+            assert _within(responses(b, backend=name), ref, tol), name
         got = responses(ext, backend=name)
         assert got.shape == (len(systems), 2)
-        assert _worst(got, ext_ref, scale) <= TOL, name
+        assert _within(got, ext_ref, tol), name
 
 
 @settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -150,6 +153,25 @@ def test_cross_batches_pair_every_system_with_every_input(cars, rails):
     want = np.stack((ref[:, 3:].max(axis=1), ref[:, 3:].min(axis=1)), axis=1)
     for name in BACKENDS:
         assert _worst(responses(e, backend=name), want, np.ptp(ref, axis=1)) <= TOL, name
+
+
+@pytest.mark.parametrize("ex", EXCITATIONS)
+def test_the_table1_cases_from_rest_agree_to_1e12_of_the_range(ex):
+    """Where float64 resolves it (tests/test_conformance.py: every engine within 1.3e-13 of the
+    truth's range on these cases), every backend by both recurrence methods, full responses and
+    extremes, within :data:`FLOOR` of the exact response's range."""
+    s = S.replace(initial_state="rest")
+    u, sampled = case_inputs(P, ex, "unilateral", 1e-3, s)
+    systems, inputs = [case_system(P, s)], [sampled]
+    x0 = initial_state(systems[0], u, P, ex, s)[None]
+    ref = _exact(systems, inputs, x0, "a_h")
+    want = np.stack((ref.max(axis=1), ref.min(axis=1)), axis=1)
+    for method in ("lapack", "lfilter"):
+        b = Batch.of(systems, inputs, T, x0=x0, method=method)
+        e = Batch.of(systems, inputs, T, x0=x0, method=method, extremes=0)
+        for name in BACKENDS:
+            assert _worst(responses(b, backend=name), ref) <= FLOOR, (name, method)
+            assert _worst(responses(e, backend=name), want, np.ptp(ref, axis=1)) <= FLOOR, name
 
 
 def test_reduce_is_applied_to_chunks_of_responses():
