@@ -36,7 +36,7 @@ _EXPORTS: dict[str, str] = {
     "ParameterError": "elevib.sim.model.params",
     "Parameters": "elevib.sim.model.params",
     "load_parameters": "elevib.sim.model.params",
-    "LIMIT": "elevib.sim.cases.run",
+    "LIMIT": "elevib.sim.readings.metrics",
     "EXCITATIONS": "elevib.sim.cases.run",
     "Settings": "elevib.sim.cases.run",
     "metric": "elevib.sim.cases.run",

@@ -14,11 +14,12 @@ import pytest
 from scipy.optimize import brentq
 
 from elevib.reports.data import compute_contact as cc
-from elevib.sim.cases.run import LIMIT, Settings, metric
+from elevib.sim.cases.run import Settings, metric
 from elevib.sim.contact import hertz as hz
 from elevib.sim.contact.contact_stepper import simulate_many
 from elevib.sim.engines.solver import time_grid
 from elevib.sim.model.params import load_parameters
+from elevib.sim.readings.metrics import LIMIT
 
 P = load_parameters(None)
 #: 1 s holds the largest peaks of all four rails at every amplitude of the curves (the second

@@ -16,15 +16,15 @@ from elevib.reports.io import read_csv, write_csv
 
 
 def test_limit_and_models_are_those_of_sim_run():
-    """One definition each, which sim.cases.run re-exports.
-
-    The definitions stand in sim.rails.excitation and sim.readings.metrics.
-    """
+    """One definition each: the rail models in sim.rails.excitation (which sim.cases.run
+    imports), the limit in sim.readings.metrics."""
     from elevib.sim.cases import run
+    from elevib.sim.readings import metrics
 
     assert fs.EXCITATIONS == run.EXCITATIONS
-    assert fs.LIMIT == run.LIMIT  # the same object, imported: exact
-    assert fs.EXCITATIONS is run.EXCITATIONS and fs.LIMIT is run.LIMIT
+    assert fs.LIMIT == metrics.LIMIT  # the same object, imported: exact
+    assert fs.EXCITATIONS is run.EXCITATIONS and fs.LIMIT is metrics.LIMIT
+    assert not hasattr(run, "LIMIT")  # no second name for it
 
 
 def test_sketch_elements_from_derivation_json_are_the_derived_ones():

@@ -23,7 +23,7 @@ from __future__ import annotations
 import re
 import unicodedata
 
-from elevib.reports.text.mathml import GREEK
+from elevib.reports.text.unicode_math import GREEK
 
 __all__ = ["TEX_OF_GREEK", "prose_math"]
 

@@ -27,12 +27,13 @@ from elevib.reports.data.sweep_ranges import (
     VELOCITIES,
 )
 from elevib.reports.io import write_csv, write_json
-from elevib.sim.cases.run import EXCITATIONS, LIMIT, Settings, metric, response
+from elevib.sim.cases.run import EXCITATIONS, Settings, metric, response
 from elevib.sim.contact import contact as ct
 from elevib.sim.model.estimates import estimates
 from elevib.sim.model.params import SPECS, Parameters, load_parameters, load_run_settings
 from elevib.sim.names import DISTRIBUTIONS
 from elevib.sim.rails.excitation import DEFAULT_PERIODS
+from elevib.sim.readings.metrics import LIMIT
 from elevib.sim.studies import curves
 from elevib.sim.studies.curves import crossing_by_interpolation
 from elevib.sim.studies.sweep import sweep_array, sweep_arrays

@@ -36,7 +36,6 @@ import numpy as np
 from elevib.reports.data.sweep_ranges import DISTRIBUTION
 from elevib.sim.cases.run import (
     EXCITATIONS,
-    LIMIT,
     ResolutionWarning,
     Settings,
     case_rails,
@@ -54,8 +53,11 @@ from elevib.sim.engines.dispatch import Batch, responses
 from elevib.sim.engines.solver import sample_input, time_grid
 from elevib.sim.model import kernels as _kernels
 from elevib.sim.model.params import Parameters
+from elevib.sim.names import DISTRIBUTIONS as _NAMES
+from elevib.sim.readings.metrics import LIMIT
 
-DISTRIBUTIONS = ("unilateral", "parallel", "symmetrical")
+#: The left/right distributions of the loss-of-contact table, the report's own first.
+DISTRIBUTIONS = (DISTRIBUTION, *(d for d in _NAMES if d != DISTRIBUTION))
 #: Amplitudes of the nonlinear curves [mm] (Fig. 10's range, and Fig. 9's six amplitudes).
 NL_AMPLITUDES_MM = (0.25, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5)
 FIG9_AMPLITUDES_MM = (1.0, 1.5, 2.0, 2.5, 3.0, 3.5)

@@ -31,10 +31,11 @@ from elevib.reports.data.sweep_ranges import (
     VELOCITIES,
     WARMUP_S,
 )
-from elevib.reports.results.readings import HORIZONTAL_LIMITS, instrument_per_mm
+from elevib.reports.results.readings import instrument_per_mm
 from elevib.sim.cases.settings import Settings
 from elevib.sim.model.params import Parameters
 from elevib.sim.rails.excitation import DEFAULT_PERIODS, EXCITATIONS
+from elevib.sim.readings.metrics import GBT10058_LIMITS
 from elevib.sim.studies import curves
 from elevib.sim.studies.sweep import VARIABLES, apply_variable
 
@@ -57,7 +58,7 @@ def utilisation(max_pp: np.ndarray, a95: np.ndarray) -> np.ndarray:
     >>> float(utilisation(np.array([0.1]), np.array([0.12]))[0])
     0.8
     """
-    lim = HORIZONTAL_LIMITS
+    lim = GBT10058_LIMITS["horizontal"]
     return np.maximum(np.asarray(max_pp) / lim["max"], np.asarray(a95) / lim["a95"])
 
 
@@ -96,7 +97,9 @@ def instrument_sweep(
             "governed_by": [
                 "max" if a >= b else "A95"
                 for a, b in zip(
-                    mx / HORIZONTAL_LIMITS["max"], a95 / HORIZONTAL_LIMITS["a95"], strict=True
+                    mx / GBT10058_LIMITS["horizontal"]["max"],
+                    a95 / GBT10058_LIMITS["horizontal"]["a95"],
+                    strict=True,
                 )
             ],
             "crossing": _first_crossing(u, values),
@@ -131,7 +134,7 @@ def compute_instrument_sweeps(p: Parameters, s: Settings) -> dict:
     period = s.period or DEFAULT_PERIODS["stepped"] * p.delta_l
     out["velocity"]["frequency_hz"] = grids["velocity"] / period
     out.update(
-        limits=dict(HORIZONTAL_LIMITS),
+        limits=dict(GBT10058_LIMITS["horizontal"]),
         warmup_s=WARMUP_S,
         H_mm=p.amplitude * 1e3,
         distribution=DISTRIBUTION,

@@ -31,13 +31,13 @@ from pathlib import Path
 
 import numpy as np
 
-from elevib.sim.cases.run import LIMIT, Settings, case_system, initial_state
+from elevib.sim.cases.run import Settings, case_system, initial_state
 from elevib.sim.model.params import Parameters
 from elevib.sim.rails.rail_files import RailError
 from elevib.sim.rails.survey import Rails, load_rails_table, survey_inputs
 from elevib.sim.readings import metrics as mt
 from elevib.sim.readings import weighting as wt
-from elevib.sim.readings.ride import LIMITS
+from elevib.sim.readings.metrics import GBT10058_LIMITS, LIMIT
 
 #: Speeds of the sweep, as fractions of the rated speed (0.5 to 1.25 in steps of 0.05; 1 exactly
 #: in it: 20 / 20).
@@ -146,7 +146,7 @@ def compute_rails(p: Parameters, s: Settings, params_file: str | Path | None, se
     duration = record_length(rails, p, float(speeds[-1]), s.fs, min(s.duration, RECORD_S))
     y = simulate_speeds(rails, p, speeds, duration, s.fs)
     per_speed = [readings(c, f, s.fs) for c, f in zip(y["centroid"], y["floor"], strict=True)]
-    limits = {"literal": LIMIT, **LIMITS["horizontal"]}
+    limits = {"literal": LIMIT, **GBT10058_LIMITS["horizontal"]}
     at_rated = {k: per_speed[rated][k] for k in limits}
     curves = {k: np.array([r[k] for r in per_speed]) for k in limits}
     verdicts = _verdicts(at_rated, limits)

@@ -32,8 +32,8 @@ from elevib.sim.model.params import Parameters
 from elevib.sim.rails.excitation import EXCITATIONS
 from elevib.sim.readings import metrics as mt
 from elevib.sim.readings import weighting as wt
-from elevib.sim.readings.metrics import LIMIT
-from elevib.sim.readings.ride import LIMITS, lowpass_10hz
+from elevib.sim.readings.metrics import GBT10058_LIMITS, LIMIT
+from elevib.sim.readings.ride import lowpass_10hz
 
 #: Extremes of the literal record earlier than this [s] are the start-up kick.
 KICK_S = 0.5
@@ -66,7 +66,7 @@ def compute_instrument(p: Parameters, s: Settings) -> dict:
     """
     from elevib.sim.cases.run import response
 
-    lim = LIMITS["horizontal"]
+    lim = GBT10058_LIMITS["horizontal"]
     per_mm, limit_mm, times = {}, {}, {}
     for ex in EXCITATIONS:
         lit = response(p, ex, DISTRIBUTION, H_REF, s, final_state=False)["a_h"]

@@ -12,11 +12,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from elevib.sim.cases.run import EXCITATIONS, LIMIT, Settings, case_inputs, metric
+from elevib.sim.cases.run import EXCITATIONS, Settings, case_inputs, metric
 from elevib.sim.engines.solver import simulate, time_grid
 from elevib.sim.model import kernels as _kernels
 from elevib.sim.model.params import Parameters
 from elevib.sim.model.system import LinearSystem
+from elevib.sim.readings.metrics import LIMIT
 
 #: Variants: id -> (description, rows as printed), as generated from the derivation.
 VARIANTS = _kernels.PRINTED_VARIANTS

@@ -28,6 +28,7 @@ from matplotlib.text import Text
 from matplotlib.ticker import FixedFormatter, Formatter, LogFormatterMathtext, ScalarFormatter
 
 from elevib.reports.io import write_bytes
+from elevib.reports.text.unicode_math import GREEK
 
 # From the modules that define them, not sim.cases.run (importing it imports SciPy, ~0.2 s).
 from elevib.sim.rails.excitation import EXCITATIONS
@@ -107,19 +108,7 @@ _SUP = dict(zip("0123456789+-=()in", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾
 _SUB["−"], _SUP["−"] = _SUB["-"], _SUP["-"]  # a minus sign, once written
 #: The mathtext commands written as one character (``\,`` is mathtext's thin space).
 _COMMANDS = {
-    r"\alpha": "α",
-    r"\beta": "β",
-    r"\delta": "δ",
-    r"\Delta": "Δ",
-    r"\lambda": "λ",
-    r"\mu": "μ",
-    r"\omega": "ω",
-    r"\Omega": "Ω",
-    r"\pi": "π",
-    r"\sigma": "σ",
-    r"\tau": "τ",
-    r"\theta": "θ",
-    r"\zeta": "ζ",
+    **{"\\" + name: letter for name, letter in GREEK.items()},
     r"\times": "×",
     r"\cdot": "·",
     r"\pm": "±",

@@ -10,7 +10,7 @@ What lives here:
   :mod:`~elevib.reports.results.headline_instrument` (``INSTRUMENT_RULES``).
 - :mod:`~elevib.reports.results.readings`: Fig. 10's four limit amplitudes of many cars at once,
   in the report's two readings (``limit_amplitudes``, ``literal_per_mm``,
-  ``instrument_per_mm``), and the GB/T 10058 limits of both (``HORIZONTAL_LIMITS``).
+  ``instrument_per_mm``).
 
 What it exports: the package itself imports nothing.  Other rooms use ``merge`` (the pipeline)
 and ``readings`` (the tyre scan, the sensitivity and the instrument sweeps); the Makefile runs
@@ -21,7 +21,7 @@ Examples
 >>> from elevib.reports.results import headline
 >>> callable(headline.headline)
 True
->>> from elevib.reports.results.readings import HORIZONTAL_LIMITS
->>> HORIZONTAL_LIMITS
-{'max': 0.2, 'a95': 0.15}
+>>> from elevib.reports.results.readings import instrument_per_mm
+>>> callable(instrument_per_mm)
+True
 """

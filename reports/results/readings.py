@@ -36,12 +36,9 @@ from elevib.sim.model.params import Parameters
 from elevib.sim.rails.excitation import EXCITATIONS
 from elevib.sim.readings import metrics as mt
 from elevib.sim.readings import weighting as wt
-from elevib.sim.readings.metrics import LIMIT
-from elevib.sim.readings.ride import LIMITS
+from elevib.sim.readings.metrics import GBT10058_LIMITS, LIMIT
 
 #: Steady running weighted before the evaluated record starts [s] (as the instrument reading).
-#: GB/T 10058's horizontal limits {max, a95} [m/s²] (the instrument's).
-HORIZONTAL_LIMITS = LIMITS["horizontal"]
 
 
 def _systems(ps: Sequence[Parameters], heights: Sequence[float], sh: Settings) -> list:
@@ -159,7 +156,7 @@ def limit_amplitudes(
         out["literal"] = [{m: LIMIT / lit[k, j] for k, m in models} for j in range(len(ps))]
     if "instrument" in readings:
         ins = instrument_per_mm(ps, s, floor_heights, rails, amplitude)
-        lim = HORIZONTAL_LIMITS
+        lim = GBT10058_LIMITS["horizontal"]
         out["instrument"] = [
             {m: min(lim["max"] / ins[k, j, 0], lim["a95"] / ins[k, j, 1]) for k, m in models}
             for j in range(len(ps))
@@ -178,7 +175,6 @@ def typical_factor(limits: dict[str, float], paper: dict[str, float]) -> float:
 
 
 __all__ = [
-    "HORIZONTAL_LIMITS",
     "LIMIT",
     "instrument_per_mm",
     "limit_amplitudes",

@@ -18,10 +18,9 @@ from sympy.physics.vector.printing import vlatex
 from sympy.printing.mathml import MathMLPresentationPrinter
 
 from elevib.reports.text.mathml import MATHML_NS
-from elevib.reports.text.unicode_math import bold_letters
+from elevib.reports.text.unicode_math import GREEK, bold_letters
 
 _ACCENTS = {"dot": "\u02d9", "ddot": "\u00a8"}
-_GREEK = {"theta": "\u03b8"}
 
 
 class _DotPrinter(MathMLPresentationPrinter):
@@ -43,7 +42,7 @@ class _DotPrinter(MathMLPresentationPrinter):
         digits = base[len(letters) :]
         dom = self.dom
         mi = dom.createElement("mi")
-        mi.appendChild(dom.createTextNode(_GREEK.get(letters, letters)))
+        mi.appendChild(dom.createTextNode(GREEK.get(letters, letters)))
         mo = dom.createElement("mo")
         mo.appendChild(dom.createTextNode(_ACCENTS[order]))
         over = dom.createElement("mover")

@@ -16,43 +16,12 @@ import re
 
 from markupsafe import escape
 
-from elevib.reports.text.unicode_math import bold_letters
+from elevib.reports.text.unicode_math import GREEK, bold_letters
 
-__all__ = ["GREEK", "MATHML_NS", "TexError", "tex_to_mathml"]
+__all__ = ["MATHML_NS", "TexError", "tex_to_mathml"]
 
 MATHML_NS = "http://www.w3.org/1998/Math/MathML"
 
-#: The Greek letters the converter knows, by their LaTeX names.
-GREEK = {
-    name: chr(cp)
-    for name, cp in (
-        ("alpha", 0x3B1),
-        ("beta", 0x3B2),
-        ("gamma", 0x3B3),
-        ("delta", 0x3B4),
-        ("epsilon", 0x3B5),
-        ("varepsilon", 0x3B5),
-        ("zeta", 0x3B6),
-        ("eta", 0x3B7),
-        ("theta", 0x3B8),
-        ("lambda", 0x3BB),
-        ("mu", 0x3BC),
-        ("nu", 0x3BD),
-        ("pi", 0x3C0),
-        ("rho", 0x3C1),
-        ("sigma", 0x3C3),
-        ("tau", 0x3C4),
-        ("phi", 0x3C6),
-        ("varphi", 0x3C6),
-        ("psi", 0x3C8),
-        ("xi", 0x3BE),
-        ("kappa", 0x3BA),
-        ("omega", 0x3C9),
-        ("Phi", 0x3A6),
-        ("Delta", 0x394),
-        ("Omega", 0x3A9),
-    )
-}
 _OPERATORS = {
     "approx": "\u2248",
     "times": "\u00d7",

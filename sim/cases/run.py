@@ -41,9 +41,7 @@ from elevib.sim.rails.excitation import (
 from elevib.sim.readings import metrics as _metrics
 from elevib.sim.readings import weighting as _weighting
 
-LIMIT = _metrics.LIMIT  # re-exported: the one definition is sim.readings.metrics.LIMIT
 __all__ = [
-    "LIMIT",
     "MAX_SAMPLES",
     "Settings",
     "SmoothRails",

@@ -75,7 +75,6 @@ from elevib.sim.readings.recording import Recording
 __all__ = [
     "CONSTANT_SPEED_FRACTION",
     "END_VELOCITY_FRACTION",
-    "LIMITS",
     "MIN_CONSTANT_SPEED_S",
     "START_FRACTION",
     "AxisResult",
@@ -138,7 +137,6 @@ RIDES_BYTES = 48
 #: the weighting (:func:`sim.readings.weighting.oversampling`: 16 at 256 Hz).
 PART_BYTES, OVERSAMPLED_BYTES = 80, 16
 #: GB/T 10058-2009 limits [m/s^2]: per direction, on the max and on the A95 peak-to-peak.
-LIMITS = mt.GBT10058_LIMITS
 AXES = {"x": ("Wd", "horizontal", "motion"), "y": ("Wd", "horizontal", "motion")}
 AXES["z"] = ("Wk", "vertical", "constant_speed")
 
@@ -518,7 +516,7 @@ def _laeq(levels: FloatArray) -> float:
 
 def _axis_record(res: AxisResult, wname: str, direction: str, region: str, i0: int, fs: float):
     """The JSON record of one axis of :func:`analyse` (times from the start of the file)."""
-    lim = LIMITS[direction]
+    lim = mt.GBT10058_LIMITS[direction]
     verdict = _verdict(res, lim)
     note = res.note
     if res.bound:

@@ -32,7 +32,6 @@ import numpy as np
 
 from elevib.sim.cases.plan import RAIL_BYTES, Rail, case_batch_metrics, plan_cases
 from elevib.sim.cases.run import (
-    LIMIT,
     ResolutionWarning,
     Settings,
     case_system,
@@ -42,6 +41,7 @@ from elevib.sim.cases.run import (
 from elevib.sim.model import kernels as _kernels
 from elevib.sim.model.params import Parameters
 from elevib.sim.model.system import LinearSystem
+from elevib.sim.readings.metrics import LIMIT
 from elevib.sim.studies.curves import NOISE
 from elevib.sim.studies.sweep import VARIABLES, Variable, apply_variable
 

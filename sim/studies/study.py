@@ -46,7 +46,7 @@ from functools import lru_cache
 import numpy as np
 
 from elevib.sim import limits
-from elevib.sim.cases.run import LIMIT, Settings, case_system, initial_state, metric
+from elevib.sim.cases.run import Settings, case_system, initial_state, metric
 from elevib.sim.engines.batch import CHUNK, Basis, modal_plan
 from elevib.sim.engines.dispatch import Batch, responses
 from elevib.sim.engines.solver import SampledInput, sample_input, time_grid
@@ -58,7 +58,6 @@ from elevib.sim.readings import weighting as _weighting
 from elevib.sim.readings.metrics import gbt10058_limit
 
 __all__ = [
-    "LIMITS",
     "limits_for",
     "allowable_step",
     "check_study",
@@ -77,10 +76,6 @@ __all__ = [
     "max_processes",
 ]
 
-#: The limit a study reports the probability of exceeding [m/s^2] for the literal and ISO max
-#: metrics: GB/T 10058-2009's maximum peak-to-peak horizontal acceleration (the paper's limit).
-LIMITS: dict[str, float] = {"GB/T 10058-2009 horizontal": LIMIT}
-
 
 def limits_for(metric_name: str) -> dict[str, float]:
     """The GB/T 10058-2009 limit a study's metric is held against, by name [m/s^2].
@@ -93,8 +88,7 @@ def limits_for(metric_name: str) -> dict[str, float]:
     """
     if metric_name == "a95":
         return {"GB/T 10058-2009 horizontal A95": gbt10058_limit("a95")}
-    gbt10058_limit(metric_name)  # checks the name
-    return dict(LIMITS)
+    return {"GB/T 10058-2009 horizontal": gbt10058_limit(metric_name)}  # checks the name
 
 
 DISTRIBUTIONS = ("uniform", "normal")
