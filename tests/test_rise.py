@@ -15,11 +15,56 @@ from hypothesis import strategies as st
 
 from elevib.reports.cli.main import main as elevib
 from elevib.sim.cases.run import Settings, case_inputs, check_budget
+from elevib.sim.engines.solver import sample_input, time_grid
 from elevib.sim.limits import LimitError
 from elevib.sim.model.params import ParameterError, load_parameters, load_run_settings
-from elevib.sim.rails.envelope import envelope_inputs
+from elevib.sim.rails.envelope import STEPPED_MODELS, finite_rise
+from elevib.sim.rails.excitation import DEFAULT_PERIODS, make_profile, rail_inputs
 from elevib.sim.studies.maps import design_map
 from elevib.sim.studies.sweep import sweep
+
+
+def envelope_inputs(params, excitation: str, distribution: str, amplitude: float, settings):
+    """The rail inputs ``(u, sampled)`` of one case (as :func:`sim.cases.run.case_inputs`) with each
+    step and pulse shaped by the roller's envelope (radius ``params.r0``); the sinusoidal and
+    triangular rails have no step and are the printed ones.
+
+    Built here from the profile (:func:`finite_rise`) and
+    :func:`~elevib.sim.rails.excitation.rail_inputs` directly, whatever ``settings.rise`` says:
+    the test's own reference for the rails of ``Settings(rise="envelope")`` (which the rail
+    layer builds through :func:`sim.rails.envelope.rail_profile`).
+    """
+    t_input = settings.duration
+    if settings.initial_state == "periodic":
+        lam = settings.period or DEFAULT_PERIODS[excitation] * params.delta_l
+        t_input = max(t_input, lam / params.v0)
+    if excitation in STEPPED_MODELS:
+        prof = finite_rise(
+            make_profile(excitation, amplitude, params.delta_l, settings.period), radius=params.r0
+        )
+        u = rail_inputs(
+            "user",
+            distribution,
+            None,
+            params,
+            t_input,
+            settings.fs,
+            profile=prof,
+            lead=settings.lead,
+        )
+    else:
+        u = rail_inputs(
+            excitation,
+            distribution,
+            amplitude,
+            params,
+            t_input,
+            settings.fs,
+            period=settings.period,
+            lead=settings.lead,
+        )
+    return u, sample_input(u, time_grid(settings.duration, settings.fs))
+
 
 P = load_parameters()
 SHORT = Settings(duration=3.0)

@@ -17,7 +17,7 @@ What lives here:
 - :mod:`~elevib.sim.rails.harmonics`: rail shapes as Fourier series (``fourier_amplitudes``,
   ``explain_peaks``).
 - :mod:`~elevib.sim.rails.envelope`: a roller's envelope over a step of finite rise
-  (``envelope_inputs``, ``envelope_length``, ``finite_rise``, ``ARC_SEGMENTS``), and the rail
+  (``envelope_length``, ``finite_rise``, ``ARC_SEGMENTS``), and the rail
   profile of a case as the roller's centre meets it (``rail_profile``; the envelope changes only
   the ``STEPPED_MODELS``).
 

@@ -27,19 +27,12 @@ import math
 
 import numpy as np
 
-from elevib.sim.engines.solver import sample_input, time_grid
 from elevib.sim.limits import check_choice
-from elevib.sim.rails.excitation import (
-    DEFAULT_PERIODS,
-    PeriodicPiecewiseLinear,
-    make_profile,
-    rail_inputs,
-)
+from elevib.sim.rails.excitation import PeriodicPiecewiseLinear, make_profile
 
 __all__ = [
     "ARC_SEGMENTS",
     "STEPPED_MODELS",
-    "envelope_inputs",
     "envelope_length",
     "finite_rise",
     "rail_profile",
@@ -189,44 +182,3 @@ def rail_profile(
         return finite_rise(prof, radius=params.r0)
     except ValueError as exc:
         raise ValueError(f"amplitude H = {amplitude * 1e3:g} mm, rise = envelope: {exc}") from None
-
-
-def envelope_inputs(params, excitation: str, distribution: str, amplitude: float, settings):
-    """The rail inputs ``(u, sampled)`` of one case (as :func:`sim.cases.run.case_inputs`) with each
-    step and pulse shaped by the roller's envelope (radius ``params.r0``); the sinusoidal and
-    triangular rails have no step and are the printed ones.
-
-    Built here from the profile (:func:`finite_rise`) and
-    :func:`~elevib.sim.rails.excitation.rail_inputs` directly, whatever ``settings.rise`` says:
-    the reference the rails of ``Settings(rise="envelope")`` are tested against.
-    """
-    t_input = settings.duration
-    if settings.initial_state == "periodic":
-        lam = settings.period or DEFAULT_PERIODS[excitation] * params.delta_l
-        t_input = max(t_input, lam / params.v0)
-    if excitation in STEPPED_MODELS:
-        prof = finite_rise(
-            make_profile(excitation, amplitude, params.delta_l, settings.period), radius=params.r0
-        )
-        u = rail_inputs(
-            "user",
-            distribution,
-            None,
-            params,
-            t_input,
-            settings.fs,
-            profile=prof,
-            lead=settings.lead,
-        )
-    else:
-        u = rail_inputs(
-            excitation,
-            distribution,
-            amplitude,
-            params,
-            t_input,
-            settings.fs,
-            period=settings.period,
-            lead=settings.lead,
-        )
-    return u, sample_input(u, time_grid(settings.duration, settings.fs))
