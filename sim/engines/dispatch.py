@@ -14,9 +14,18 @@ of ``reduce`` on chunks of responses):
 =============  =======================================================================
 
 All three compute the same discretisation (first-order hold, knots between samples split
-exactly), so they agree to rounding: tests/test_engines.py holds each within 1e-12 of the
-response's range of the exact one on random cases.  The word ``backend`` names the engine;
-``batch.method`` the recurrence algorithm inside the engines that have one (lapack|lfilter).
+exactly), so they agree to rounding, and how far rounding goes depends on the case: against an
+mpmath truth of that discretisation (tests/test_conformance.py), every backend is within 1e-12
+of the response's range on the Table 1 cases from rest (1.3e-13 at most), but the modal engines
+carry the float64 eigen-decomposition's rounding times the cancellation ratio (modal parts /
+range, up to about 2000 from a periodic start), and the solver's real second-order recurrence
+(exact and recurrence backends) amplifies rounding by about ``1 / sin(h omega)`` of the slow
+modes: up to 3e-10 of the range on random cases of 1000 samples.  tests/test_engines.py holds
+each backend to the exact one within twice a rounding bound computed per case (never tighter
+than 1e-12 of the range), and within 1e-12 on the Table 1 cases from rest.
+
+The word ``backend`` names the engine; ``batch.method`` the recurrence algorithm inside the
+engines that have one (lapack|lfilter).
 
 With ``backend="auto"`` the dispatcher chooses (:func:`choose`), by the batch alone (the same
 call gives the same bits in any process): the block engine for extremes and for cases reduced
