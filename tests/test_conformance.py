@@ -3,13 +3,15 @@ first-order-hold discretisation, computed in mpmath at 30 digits from the same f
 and input), and the rounding bound that tests/test_engines.py holds the engines to, proved
 here on named cases rather than assumed.
 
-Measured over 82 cases (these and 60 drawn as the conformance test draws them; 1000 samples,
-error / range of the truth): ``method="expm"`` is the closest to the truth everywhere
-(8e-16 .. 4e-12); the modal engines share the error of the float64 eigen-decomposition
-(block 8e-15 .. 2e-10), which grows with the cancellation ratio (modal parts / range, up to
-2000 from the periodic start); the solver's real second-order recurrence (exact and
-recurrence backends) adds about ``1 / sin(h omega)`` of the slow modes to it (exact 2e-14 ..
-3e-10, growing with N for undamped shoes and as fs rises).
+Measured over 82 cases (these and 60 drawn as the conformance test draws them; 1000 samples;
+error / range of the truth, over the 72 whose range is not itself rounding, as the cabin's on
+symmetrical rails is): ``method="expm"`` is the closest to the truth everywhere (2e-16 ..
+4e-12, median 6e-15); the modal engines share the error of the float64 eigen-decomposition
+(block 9e-16 .. 2e-10, median 7e-14), which grows with the cancellation ratio (modal parts /
+range, up to about 2000 from the periodic start); the solver's real second-order recurrence
+(exact and recurrence backends, 9e-16 .. 3e-10, median 1.4e-13) adds about ``1 / sin(h
+omega)`` of the slow modes to it, growing with N for undamped shoes and as fs rises.  76 % of
+those cases are within 1e-12 by every recurrence, 81 % by the block engine, 92 % by expm.
 """
 
 import mpmath as mp
