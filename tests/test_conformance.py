@@ -107,6 +107,7 @@ def test_the_truth_does_not_depend_on_its_digits():
 
     sys_, u, x0, output = _case(*NAMED[4])
     assert u.sub_k.size > 0
+    dps = mp.mp.dps
     y = truth(sys_, u, T, x0, output)
     old = mp_truth.DPS
     try:
@@ -115,4 +116,4 @@ def test_the_truth_does_not_depend_on_its_digits():
     finally:
         mp_truth.DPS = old
     assert np.max(np.abs(y45 - y)) <= 2 * np.spacing(np.max(np.abs(y)))
-    assert mp.mp.dps == 15  # the working precision is restored
+    assert mp.mp.dps == dps  # the caller's working precision is restored
