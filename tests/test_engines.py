@@ -337,3 +337,19 @@ def test_the_planner_refuses_bad_cases_before_building_anything():
         plan_cases([sys_], [Rail(P, "stepped", 1e-3)], [0, 0], [0], "unilateral", S)
     with pytest.raises(ValueError, match="amplitude"):
         plan_cases([sys_], [Rail(P, "stepped", 1.0)], [0], [0], "unilateral", S)
+
+
+def test_the_exact_solver_gives_three_cabin_outputs_without_the_final_state():
+    """More than two outputs that do not see every mode (the cabin's, blind to the antiphase
+    roller modes), final state not asked for: the general modal path integrates only the
+    visible modes and returns each output as its one-output run does (it used to form the final
+    state from all modes and fail)."""
+    s = S.replace(initial_state="rest")
+    sys_ = case_system(P, s)
+    _, u = case_inputs(P, "stepped", "unilateral", 1e-3, s)
+    names = ("x", "theta", "a_h")
+    got = simulate(sys_, u, T, outputs=names, final_state=False)
+    assert got.final_state is None
+    for name in names:
+        one = simulate(sys_, u, T, outputs=name, final_state=False).y[0]
+        assert np.max(np.abs(got[name] - one)) <= FLOOR * np.ptp(one), name

@@ -499,7 +499,7 @@ def _simulate_modal(
     drive[:, 1:] = f
     eta = _recurrence([-a], drive, method)
     y += (Cm.real @ eta.real) - (Cm.imag @ eta.imag)
-    x_last = ((mf.V * mf.weight[None, :]) @ eta[:, -1]).real
+    x_last = ((mf.V * mf.weight[None, :]) @ eta[:, -1]).real if want_final else None
     return y, x_last
 
 
