@@ -34,24 +34,20 @@ import warnings
 import numpy as np
 
 from elevib.reports.data.sweep_ranges import DISTRIBUTION
+from elevib.sim.cases.plan import Rail, case_batch_responses, plan_cases
 from elevib.sim.cases.run import (
     EXCITATIONS,
     LIMIT,
     ResolutionWarning,
     Settings,
-    case_rails,
     case_system,
-    check_budget,
-    check_case,
-    initial_state,
     metric,
 )
 from elevib.sim.cases.run import response as _response
 from elevib.sim.contact import hertz as hz
 from elevib.sim.contact import nonlinear
 from elevib.sim.contact.validity import STATES, contact_losses
-from elevib.sim.engines.dispatch import Batch, responses
-from elevib.sim.engines.solver import sample_input, time_grid
+from elevib.sim.engines.solver import time_grid
 from elevib.sim.model import kernels as _kernels
 from elevib.sim.model.params import Parameters
 
@@ -347,28 +343,19 @@ def linear_limits(p: Parameters, s: Settings, k1: float) -> dict[str, float]:
 def _linear_metrics(p: Parameters, s: Settings, runs: list[tuple[float, float]]) -> list[dict]:
     """The metric of the linear model for each ``(k1 [N/m], H [m])`` of ``runs`` and every rail
     model, ``[{model: metric}]``: what :func:`linear_limits` reads of one response per case,
-    with the rails of each (model, H) built once (``k1`` changes no rail) and the cases of one
-    ``k1`` simulated together (:func:`sim.engines.dispatch.responses`: the solver's
-    discretisation)."""
-    t = time_grid(s.duration, s.fs)
-    rails: dict[tuple, tuple] = {}
-    for _, h in runs:
-        for ex in EXCITATIONS:
-            if (ex, h) not in rails:
-                check_case(ex, DISTRIBUTION, h)
-                check_budget(p, ex, s)
-                u = case_rails(p, ex, DISTRIBUTION, h, s)
-                rails[ex, h] = u, sample_input(u, t)
+    by the case planner (:func:`sim.cases.plan.case_batch_responses`): the rails of each
+    (model, H) built once (``k1`` changes no rail) and the cases of one ``k1`` simulated
+    together (the solver's discretisation)."""
+    k1s = list(dict.fromkeys(k for k, _ in runs))
+    # the roller modes near 100 Hz: see response
+    systems = [case_system(p.replace(k1=k1), s) for k1 in k1s]
+    cases = [(i, ex) for i in range(len(runs)) for ex in EXCITATIONS]
+    rails = [Rail(p, ex, runs[i][1]) for i, ex in cases]
+    sys_of = [k1s.index(runs[i][0]) for i, _ in cases]
+    plan = plan_cases(systems, rails, sys_of, range(len(cases)), DISTRIBUTION, s)
     out: list[dict] = [{} for _ in runs]
-    for k1 in dict.fromkeys(k for k, _ in runs):
-        system = case_system(p.replace(k1=k1), s)  # the roller modes near 100 Hz: see response
-        idx = [i for i, (k, _) in enumerate(runs) if k == k1]
-        cases = [(i, ex) for i in idx for ex in EXCITATIONS]
-        x0 = [initial_state(system, rails[ex, runs[i][1]][0], p, ex, s) for i, ex in cases]
-        inputs = [rails[ex, runs[i][1]][1] for i, ex in cases]
-        y = responses(Batch.of(system, inputs, t, x0=np.array(x0)))
-        for (i, ex), row in zip(cases, y, strict=True):
-            out[i][ex] = metric(row, s)
+    for (i, ex), row in zip(cases, case_batch_responses(plan), strict=True):
+        out[i][ex] = metric(row, s)
     return out
 
 

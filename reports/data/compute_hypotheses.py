@@ -11,22 +11,17 @@ import warnings
 import numpy as np
 
 from elevib.reports.data.sweep_ranges import DISTRIBUTION, H_REF
+from elevib.sim.cases.plan import Rail, case_batch_responses, plan_cases
 from elevib.sim.cases.run import (
     EXCITATIONS,
     ResolutionWarning,
     Settings,
-    case_rails,
     case_system,
-    check_budget,
     check_case,
-    initial_state,
     metric,
     resolution_check,
     samples,
-    temporal_period,
 )
-from elevib.sim.engines.dispatch import Batch, responses
-from elevib.sim.engines.solver import sample_input, time_grid
 from elevib.sim.model.params import Parameters
 from elevib.sim.readings import weighting as wt
 from elevib.sim.readings.metrics import gbt10058_limit
@@ -111,9 +106,9 @@ class _Records:
     ``skip`` only read it.  So readings share records: :meth:`run` simulates every (rail key,
     height) asked for by :meth:`need` once, over the longest duration asked for (a shorter
     record is its first samples: the same start, the same rails), the cases of one output
-    height together (:func:`sim.engines.dispatch.responses`: the solver's discretisation and
-    recurrences, vectorised over the cases); :meth:`value` takes a reading's metric, the
-    Wd-weighted records weighted together, each once.
+    height and duration together (:func:`sim.cases.plan.case_batch_responses`: the solver's
+    discretisation and recurrences, vectorised over the cases); :meth:`value` takes a
+    reading's metric, the Wd-weighted records weighted together, each once.
     """
 
     def __init__(self, p: Parameters) -> None:
@@ -136,51 +131,25 @@ class _Records:
             self.longest[case] = sh.duration
 
     def run(self) -> None:
-        """Simulate every record asked for and not yet simulated (grouped by duration)."""
+        """Simulate every record asked for and not yet simulated: one case planner
+        (:func:`sim.cases.plan.plan_cases`), a system an output height and a rail a case, its
+        own record and start (:class:`sim.cases.plan.Rail`); the planner builds each distinct
+        rail and start state once and runs the cases of one height and duration together."""
         todo, self.longest = self.longest, {}
-        by_duration: dict[float, list[tuple]] = {}
-        for case, d in todo.items():
-            by_duration.setdefault(d, []).append(case)
-        systems: dict[float, object] = {}
-        for duration, cases in by_duration.items():
-            inputs, x0 = [], []
-            rails: dict[tuple, tuple] = {}  # rails over [0, t_input] -> (knots, sampled)
-            starts: dict[tuple, np.ndarray] = {}  # rail key -> initial state
-            for rail, height in cases:
-                ex, dist, state, lead, period, fs = rail
-                sh = Settings(duration, fs, state, height, lead=lead, period=period)
-                if height not in systems:
-                    systems[height] = case_system(self.p, sh)
-                    for msg in resolution_check(systems[height], fs):
-                        warnings.warn(msg, ResolutionWarning, stacklevel=2)
-                if rail not in starts:
-                    check_budget(self.p, ex, sh)
-                    t_input = duration
-                    if state == "periodic":  # as case_rails: the start needs one whole period
-                        t_input = max(duration, temporal_period(self.p, ex, sh))
-                    key = (ex, dist, lead, period, fs, t_input)
-                    if key not in rails:
-                        u = case_rails(self.p, ex, dist, H_REF, sh)
-                        rails[key] = u, sample_input(u, time_grid(duration, fs))
-                    # the start is a state: the same for every output height
-                    starts[rail] = initial_state(systems[height], rails[key][0], self.p, ex, sh)
-                    starts[rail, "input"] = rails[key][1]
-                inputs.append(starts[rail, "input"])
-                x0.append(starts[rail])
-            t = time_grid(duration, cases[0][0][5])
-            y = np.empty((len(cases), t.size))
-            for height in dict.fromkeys(h for _, h in cases):
-                idx = [i for i, (_, h) in enumerate(cases) if h == height]
-                batch = Batch.of(
-                    systems[height], [inputs[i] for i in idx], t, x0=np.array([x0[i] for i in idx])
-                )
-                y[idx] = responses(batch)
-            if not np.all(np.isfinite(y)):
-                raise ValueError(
-                    "the response is not finite: the parameters make the model numerically "
-                    "singular (check the ratios of the masses, stiffnesses and damping)"
-                )
-            self.y.update(zip(cases, y, strict=True))
+        heights: dict[float, int] = {}
+        systems, rails, sys_of = [], [], []
+        for (rail, height), duration in todo.items():
+            ex, dist, state, lead, period, fs = rail
+            sh = Settings(duration, fs, state, height, lead=lead, period=period)
+            if height not in heights:
+                heights[height] = len(systems)
+                systems.append(case_system(self.p, sh))
+                for msg in resolution_check(systems[-1], fs):
+                    warnings.warn(msg, ResolutionWarning, stacklevel=2)
+            sys_of.append(heights[height])
+            rails.append(Rail(self.p, ex, H_REF, dist, sh))
+        plan = plan_cases(systems, rails, sys_of, range(len(rails)))
+        self.y.update(zip(todo, case_batch_responses(plan), strict=True))
 
     def record(self, ex: str, dist: str, sh: Settings) -> np.ndarray:
         """The cabin acceleration of a reading (simulated by :meth:`run`)."""

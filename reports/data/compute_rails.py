@@ -31,10 +31,12 @@ from pathlib import Path
 
 import numpy as np
 
-from elevib.sim.cases.run import LIMIT, Settings, case_system, initial_state
+from elevib.sim.cases.plan import Rail, case_batch_responses, plan_cases
+from elevib.sim.cases.run import LIMIT, Settings, case_system
+from elevib.sim.engines.solver import time_grid
 from elevib.sim.model.params import Parameters
 from elevib.sim.rails.rail_files import RailError
-from elevib.sim.rails.survey import Rails, load_rails_table, survey_inputs
+from elevib.sim.rails.survey import Rails, load_rails_table
 from elevib.sim.readings import metrics as mt
 from elevib.sim.readings import weighting as wt
 from elevib.sim.readings.ride import LIMITS
@@ -80,28 +82,21 @@ def simulate_speeds(
 ) -> dict[str, np.ndarray]:
     """Centroid-from-rest and floor-from-static responses at each speed, batched.
 
+    One case planner (:func:`sim.cases.plan.case_batch_responses`): the surveyed rails at each
+    speed (:meth:`sim.cases.plan.Rail.surveyed`), built once for both readings, against the
+    centroid's system and the floor's; each system's speeds in one engine call.
+
     Returns ``t`` and ``centroid``, ``floor`` (unweighted, ``(speeds, N)``) [m/s^2].
     """
-    from elevib.sim.engines.dispatch import Batch, responses
-    from elevib.sim.engines.solver import sample_input, time_grid
-
-    t = time_grid(duration, fs)
     literal = Settings(duration=duration, fs=fs)
     floor = literal.replace(height=-p.l2, initial_state="static")
-    sys_c, sys_f = case_system(p, literal), case_system(p, floor)
-    inputs, x0c, x0f = [], [], []
-    for v in speeds:
-        pv = p.replace(v0=float(v))
-        u = survey_inputs(rails, pv, duration, fs)
-        inputs.append(sample_input(u, t))
-        # "rest" and "static" do not depend on the rail model's name (no period is needed)
-        x0c.append(initial_state(sys_c, u, pv, "stepped", literal))
-        x0f.append(initial_state(sys_f, u, pv, "stepped", floor))
-    return {
-        "t": t,
-        "centroid": responses(Batch.of(sys_c, inputs, t, x0=np.array(x0c))),
-        "floor": responses(Batch.of(sys_f, inputs, t, x0=np.array(x0f))),
-    }
+    systems = [case_system(p, literal), case_system(p, floor)]
+    cars = [p.replace(v0=float(v)) for v in speeds]
+    runs = [Rail.surveyed(pv, rails, sh) for sh in (literal, floor) for pv in cars]
+    n = len(cars)
+    plan = plan_cases(systems, runs, np.repeat([0, 1], n), range(2 * n))
+    y = np.array(case_batch_responses(plan)).reshape(2, n, -1)
+    return {"t": time_grid(duration, fs), "centroid": y[0], "floor": y[1]}
 
 
 def readings(centroid: np.ndarray, floor: np.ndarray, fs: float) -> dict:

@@ -15,9 +15,12 @@ What lives here:
   rails of :func:`~elevib.sim.cases.run.response` in caches (``clear_case_caches``) and passes on
   ``Settings``, ``samples``, ``EXCITATIONS`` and the GB/T 10058 ``LIMIT`` for its callers.
 - :mod:`~elevib.sim.cases.plan`: the case planner, many cases -> distinct systems, rails and
-  start states -> engine -> metric: ``plan_cases`` keeps a study's cases (each a system and a
-  ``Rail``) as a ``CaseBatch`` and ``case_batch_metrics`` computes their metrics, the rails'
-  inputs a chunk at a time within ``RAIL_BYTES``.
+  start states -> engine -> metric or record: ``plan_cases`` keeps a study's cases (each a
+  system and a ``Rail``: a rail model, or surveyed rails by ``Rail.surveyed``, with the study's
+  record and start or its own) as a ``CaseBatch``, each distinct rail input and start once;
+  ``case_batch_metrics`` computes their metrics, the rails' inputs a chunk at a time within
+  ``RAIL_BYTES``, and ``case_batch_responses`` their full records, a system's cases on one grid
+  in one engine call.
 - :mod:`~elevib.sim.cases.record`: one case simulated and summed up, the record ``elevib
   simulate`` prints (``simulate_record``; ``SERIES``, the outputs ``--out`` writes).
 

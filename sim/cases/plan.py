@@ -49,17 +49,20 @@ from elevib.sim.cases.run import (
     check_case,
     initial_state,
     start_states,
+    temporal_period,
 )
-from elevib.sim.cases.settings import Settings
+from elevib.sim.cases.settings import Settings, samples
 from elevib.sim.engines.batch import check_grid
 from elevib.sim.engines.block import fill_modal_forms, modal_plans, restrict_plan
+from elevib.sim.engines.dispatch import Batch, responses
 from elevib.sim.engines.solver import MAX_MODAL_CONDITION, time_grid
-from elevib.sim.limits import MEMORY_BUDGET
+from elevib.sim.limits import MEMORY_BUDGET, LimitError
 from elevib.sim.model.params import Parameters
 from elevib.sim.model.system import LinearSystem
 from elevib.sim.rails.envelope import rail_profile
 from elevib.sim.rails.excitation import channel_offsets, distribution_signs
 from elevib.sim.rails.rail_samples import read_many, sample_rails_many
+from elevib.sim.rails.survey import Rails, survey_case_inputs
 
 __all__ = [
     "CROSS_RAILS",
@@ -67,7 +70,9 @@ __all__ = [
     "RAIL_BYTES",
     "RAIL_CHUNK",
     "Rail",
+    "SURVEY",
     "case_batch_metrics",
+    "case_batch_responses",
     "plan_cases",
     "rail_bytes",
 ]
@@ -86,14 +91,46 @@ RAIL_CHUNK = 48
 RAIL_BYTES = MEMORY_BUDGET // 4
 
 
+#: The rail model of a :class:`Rail` on surveyed rails (:meth:`Rail.surveyed`).
+SURVEY = "survey"
+
+
 @dataclass(frozen=True)
 class Rail:
     """One rail of a study: the car it is read for (its speed and shoe positions), the rail
-    model and its amplitude ``H`` [m]; the distribution and the settings are the study's."""
+    model and its amplitude ``H`` [m]; the distribution and the settings are the study's unless
+    the rail has its own.
+
+    Attributes
+    ----------
+    params : Parameters
+    excitation : str
+        A rail model of Eqs. (5)-(8), or :data:`SURVEY` (``survey`` holds the rails).
+    amplitude : float
+        ``H`` [m] (not read for surveyed rails).
+    distribution : str, optional
+        This rail's left/right distribution; ``None``: the study's (:func:`plan_cases`).
+    settings : Settings, optional
+        This rail's record and start (its ``duration``, ``fs``, ``initial_state``, ``lead``,
+        ``period``, ``rise``: a study of records of several lengths, starts or rail periods);
+        ``None``: the study's.  The output height, the metric, the weighting and ``skip`` are
+        the systems' and the study's, never the rail's.
+    survey : Rails, optional
+        Surveyed rails (:mod:`sim.rails.survey`): the inputs of
+        :func:`sim.rails.survey.survey_case_inputs`.
+    """
 
     params: Parameters
     excitation: str
     amplitude: float
+    distribution: str | None = None
+    settings: Settings | None = None
+    survey: Rails | None = None
+
+    @classmethod
+    def surveyed(cls, params: Parameters, rails: Rails, settings: Settings | None = None) -> Rail:
+        """The car ``params`` on the surveyed ``rails`` (``settings``: as :class:`Rail`)."""
+        return cls(params, SURVEY, 0.0, None, settings, rails)
 
 
 @dataclass(frozen=True, eq=False)
@@ -114,21 +151,35 @@ class CaseBatch:
     together : bool
         A rail a case, all of one rail model and amplitude: their inputs are built together
         (:func:`sim.rails.rail_samples.sample_rails_many`, see :func:`plan_cases`).
+    input_of, start_of : ndarray of int, shape (n_rails,)
+        The planner's one dedup: rails whose inputs are the same numbers (the same car, rail,
+        distribution, record and rail choices) share ``input_of``, built once; rails that also
+        start alike share ``start_of``, and a system's start state on them is computed once.
     """
 
     systems: list
     rails: list
     sys_of: np.ndarray
     rail_of: np.ndarray
-    distribution: str
-    settings: Settings
+    distribution: str | None
+    settings: Settings | None
     product: bool
     together: bool = False
+    input_of: np.ndarray | None = None
+    start_of: np.ndarray | None = None
 
     @property
     def n_cases(self) -> int:
         """Number of cases."""
         return int(self.sys_of.size)
+
+    def rail_settings(self, k: int) -> Settings:
+        """The settings rail ``k`` is built and started with (its own, else the study's)."""
+        return self.rails[k].settings or self.settings
+
+    def rail_distribution(self, k: int) -> str:
+        """The distribution of rail ``k`` (its own, else the study's)."""
+        return self.rails[k].distribution or self.distribution
 
 
 def plan_cases(
@@ -136,21 +187,26 @@ def plan_cases(
     rails: Sequence[Rail],
     sys_of: Sequence[int],
     rail_of: Sequence[int],
-    distribution: str,
-    settings: Settings,
+    distribution: str | None = None,
+    settings: Settings | None = None,
     together: bool = False,
 ) -> CaseBatch:
     """The cases ``(systems[sys_of[c]], rails[rail_of[c]])``, checked and planned.
 
-    Each rail's model, distribution and amplitude are checked (:func:`sim.cases.run.check_case`)
-    and its record against the budgets (:func:`sim.cases.run.check_budget`), before anything is
-    built.  ``together``: when every case has a rail of its own, all of one rail model and
-    amplitude (a sweep over the speed or the shoe spacing), build those rails together, a chunk
-    of :data:`RAIL_CHUNK` cases a call: one vectorised call of
-    :func:`sim.rails.rail_samples.sample_rails_many` for a piecewise-linear rail from a
-    ``"rest"`` or ``"static"`` start (the numbers of :func:`sim.cases.run.case_inputs` to
-    rounding; only the rows of the sides that move, against the systems' plans restricted to
-    them), else :func:`~sim.cases.run.case_inputs` rail by rail.
+    ``distribution`` and ``settings`` are the study's: a rail without its own takes them (see
+    :class:`Rail`).  ``rails`` may repeat a rail (a rail a case): rails whose inputs are the
+    same numbers are found here, once (``input_of``, ``start_of`` of :class:`CaseBatch`), and
+    built once.  Each distinct rail's model, distribution and amplitude are checked
+    (:func:`sim.cases.run.check_case`) and its record against the budgets
+    (:func:`sim.cases.run.check_budget`), before anything is built; surveyed rails are checked
+    where they are read (:func:`sim.rails.survey.survey_case_inputs`).  ``together``: when
+    every case has a rail of its own, all of one rail model and amplitude (a sweep over the
+    speed or the shoe spacing), build those rails together, a chunk of :data:`RAIL_CHUNK` cases
+    a call: one vectorised call of :func:`sim.rails.rail_samples.sample_rails_many` for a
+    piecewise-linear rail from a ``"rest"`` or ``"static"`` start (the numbers of
+    :func:`sim.cases.run.case_inputs` to rounding; only the rows of the sides that move, against
+    the systems' plans restricted to them), else :func:`~sim.cases.run.case_inputs` rail by
+    rail.
     """
     sys_of = np.asarray(sys_of, dtype=np.int64)
     rail_of = np.asarray(rail_of, dtype=np.int64)
@@ -158,15 +214,28 @@ def plan_cases(
         raise ValueError(
             f"sys_of and rail_of: one index a case each, got shapes {sys_of.shape}, {rail_of.shape}"
         )
-    for r in rails:
-        check_case(r.excitation, distribution, r.amplitude)
-        check_budget(r.params, r.excitation, settings)
     n_s, n_r = len(systems), len(rails)
+    for name, idx, n in (("sys_of", sys_of, n_s), ("rail_of", rail_of, n_r)):
+        if idx.size and not (0 <= idx.min() and idx.max() < n):
+            raise ValueError(f"{name}: indices in [0, {n - 1}], got {idx.min()} .. {idx.max()}")
+    for r in rails:
+        no_dist = r.survey is None and (r.distribution or distribution) is None
+        if no_dist or (r.settings or settings) is None:
+            raise ValueError(
+                "plan_cases: a rail without its own distribution and settings needs the study's"
+            )
+    input_of, start_of = _dedup(rails, distribution, settings)
+    for k in np.unique(input_of, return_index=True)[1]:
+        r = rails[k]
+        if r.survey is None:
+            check_case(r.excitation, r.distribution or distribution, r.amplitude)
+            check_budget(r.params, r.excitation, r.settings or settings)
     together = bool(
         together
         and n_r == sys_of.size
         and np.array_equal(rail_of, np.arange(n_r))
         and len({(r.excitation, r.amplitude, r.params.delta_l) for r in rails}) == 1
+        and all(r.distribution is r.settings is r.survey is None for r in rails)
     )
     product = bool(
         not together
@@ -176,8 +245,109 @@ def plan_cases(
         and np.array_equal(rail_of, np.repeat(np.arange(n_r), n_s))
     )
     return CaseBatch(
-        list(systems), list(rails), sys_of, rail_of, distribution, settings, product, together
+        list(systems),
+        list(rails),
+        sys_of,
+        rail_of,
+        distribution,
+        settings,
+        product,
+        together,
+        input_of,
+        start_of,
     )
+
+
+def _key(x) -> object:
+    """``x`` as a key: itself where it hashes, else its identity (an array-holding survey)."""
+    try:
+        hash(x)
+    except TypeError:
+        return ("id", id(x))
+    return x
+
+
+def _dedup(rails, distribution, settings) -> tuple[np.ndarray, np.ndarray]:
+    """The planner's one dedup of rails: ``(input_of, start_of)``, a number for each rail's
+    inputs and for its inputs and start, the first rail of each numbering it.
+
+    Two rails have the same inputs when they agree on everything
+    :func:`sim.cases.run.case_rails` reads: the car, the rail (model and amplitude, or the
+    survey), the distribution, the record (``duration``, ``fs``), ``lead``, ``period``,
+    ``rise`` and the time the rails must cover (longer for a periodic start: one whole
+    period); the same start as well when they agree on ``initial_state``."""
+    inputs: dict[tuple, int] = {}
+    starts: dict[tuple, int] = {}
+    input_of, start_of = [], []
+    for r in rails:
+        s = r.settings or settings
+        t_input = s.duration
+        if r.survey is None and s.initial_state == "periodic":  # as case_rails
+            t_input = max(t_input, temporal_period(r.params, r.excitation, s))
+        key = (
+            _key(r.params),
+            r.excitation,
+            r.amplitude if r.survey is None else None,
+            r.distribution or distribution,
+            None if r.survey is None else id(r.survey),
+            s.duration,
+            s.fs,
+            s.lead,
+            s.period,
+            s.rise,
+            t_input,
+        )
+        input_of.append(inputs.setdefault(key, len(inputs)))
+        start_of.append(starts.setdefault((key, s.initial_state), len(starts)))
+    return np.array(input_of, dtype=np.int64), np.array(start_of, dtype=np.int64)
+
+
+class _Inputs:
+    """The built inputs and start states of a plan's rails, each distinct one built once
+    (``plan.input_of``, ``plan.start_of``) and kept until :meth:`drop`."""
+
+    def __init__(self, plan: CaseBatch) -> None:
+        self.plan = plan
+        self.built: dict[int, tuple] = {}
+        self.starts: dict[tuple[int, int], np.ndarray] = {}
+        self.dynamics: dict[int, int] = {}  # system -> number of its (A, B)
+        self.seen: dict[bytes, int] = {}
+
+    def get(self, k: int) -> tuple:
+        """``(PiecewiseLinear, SampledInput)`` of rail ``k``."""
+        i = int(self.plan.input_of[k])
+        if i not in self.built:
+            r, s = self.plan.rails[k], self.plan.rail_settings(k)
+            if r.survey is not None:
+                self.built[i] = survey_case_inputs(r.survey, r.params, s)
+            else:
+                d = self.plan.rail_distribution(k)
+                self.built[i] = case_inputs(r.params, r.excitation, d, r.amplitude, s)
+        return self.built[i]
+
+    def _dynamics(self, j: int) -> int:
+        """A number for system ``j``'s ``A`` and ``B``, bit for bit: the start state reads no
+        more of a system (systems that differ only in their output, another height, share it)."""
+        if j not in self.dynamics:
+            sy = self.plan.systems[j]
+            key = np.ascontiguousarray(sy.A).tobytes() + np.ascontiguousarray(sy.B).tobytes()
+            self.dynamics[j] = self.seen.setdefault(key, len(self.seen))
+        return self.dynamics[j]
+
+    def start(self, j: int, k: int) -> np.ndarray:
+        """The start state of system ``j`` on rail ``k`` (:func:`sim.cases.run.initial_state`
+        with the rail's settings), computed once for every system of the same dynamics."""
+        key = (self._dynamics(j), int(self.plan.start_of[k]))
+        if key not in self.starts:
+            r, s = self.plan.rails[k], self.plan.rail_settings(k)
+            u = self.get(k)[0]
+            self.starts[key] = initial_state(self.plan.systems[j], u, r.params, r.excitation, s)
+        return self.starts[key]
+
+    def drop(self) -> None:
+        """Forget what was built (the next rails of a chunked study)."""
+        self.built.clear()
+        self.starts.clear()
 
 
 def rail_bytes(sampled) -> int:
@@ -197,9 +367,16 @@ def case_batch_metrics(plan: CaseBatch, budget: int = RAIL_BYTES) -> np.ndarray:
     """The metric (``plan.settings``) of every case of ``plan``, in case order.
 
     The rails' inputs are built a chunk at a time, as many as ``budget`` bytes hold (measured
-    on the first rail), and dropped after their cases are computed.
+    on the first rail), and dropped after their cases are computed.  The rails are the study's
+    record and start (no :attr:`Rail.settings` of their own: see
+    :func:`case_batch_responses`).
     """
     s = plan.settings
+    if s is None or any(r.settings not in (None, s) for r in plan.rails):
+        raise ValueError(
+            "case_batch_metrics: every rail on the study's settings (rails with settings of "
+            "their own: case_batch_responses)"
+        )
     t = time_grid(s.duration, s.fs)
     out = np.full(plan.n_cases, np.nan)
     if plan.n_cases == 0:
@@ -208,16 +385,13 @@ def case_batch_metrics(plan: CaseBatch, budget: int = RAIL_BYTES) -> np.ndarray:
     if plan.together:
         return _together_metrics(plan, t)
 
-    def build(k: int) -> tuple:
-        r = plan.rails[k]
-        return case_inputs(r.params, r.excitation, plan.distribution, r.amplitude, s)
-
+    inputs = _Inputs(plan)
     if plan.product:
-        built = [build(k) for k in range(len(plan.rails))]
+        built = [inputs.get(k) for k in range(len(plan.rails))]
         x0: list = []
-        for r, (u, _) in zip(plan.rails, built, strict=True):
+        for k, (u, _) in enumerate(built):
             if s.initial_state == "periodic":
-                x0 += [initial_state(sy, u, r.params, r.excitation, s) for sy in plan.systems]
+                x0 += [inputs.start(j, k) for j in range(len(plan.systems))]
             else:  # initial_state's start_state, all the systems stacked
                 x0 += list(start_states(plan.systems, np.asarray(u.right)[:, 0], s))
         sampled = [b[1] for b in built]
@@ -226,26 +400,84 @@ def case_batch_metrics(plan: CaseBatch, budget: int = RAIL_BYTES) -> np.ndarray:
     for c, k in enumerate(plan.rail_of.tolist()):
         groups.setdefault(k, []).append(c)
     keys = list(groups)
-    step = max(1, int(budget // rail_bytes(build(keys[0])[1])))
+    step = max(1, int(budget // rail_bytes(inputs.get(keys[0])[1])))
     per_case = len(groups) > 1 and len(groups) * 4 > plan.n_cases
     for i in range(0, len(keys), step):
-        built = {k: build(k) for k in keys[i : i + step]}
+        chunk = keys[i : i + step]
         if per_case:  # rails of (nearly) every case differ: one call, a system and a rail a case
-            calls = [[(c, k) for k in built for c in groups[k]]]
+            calls = [[(c, k) for k in chunk for c in groups[k]]]
         else:  # one call a rail, against the systems that share it
-            calls = [[(c, k) for c in groups[k]] for k in built]
+            calls = [[(c, k) for c in groups[k]] for k in chunk]
         for call in calls:
             systems = [plan.systems[plan.sys_of[c]] for c, _ in call]
-            rs = [plan.rails[k] for _, k in call]
-            x0 = np.array(
-                [
-                    initial_state(sy, built[k][0], r.params, r.excitation, s)
-                    for sy, (_, k), r in zip(systems, call, rs, strict=True)
-                ]
-            )
-            sampled = [built[k][1] for _, k in call] if per_case else built[call[0][1]][1]
+            x0 = np.array([inputs.start(int(plan.sys_of[c]), k) for c, k in call])
+            if per_case:
+                sampled = [inputs.get(k)[1] for _, k in call]
+            else:
+                sampled = inputs.get(call[0][1])[1]
             out[[c for c, _ in call]] = case_metrics(systems, sampled, t, x0, s)
-        del built
+        inputs.drop()
+    return out
+
+
+def case_batch_responses(plan: CaseBatch, output: str = "a_h") -> list[np.ndarray]:
+    """The full response (``output``) of every case of ``plan``, in case order: one record a
+    case, on the grid of its rail's settings.
+
+    The cases of one system on one grid are one call of the engine interface
+    (:func:`sim.engines.dispatch.responses`: a system's full responses, the solver's
+    recurrences vectorised over its cases), in the order of the cases; each distinct input and
+    start state is built once (:class:`CaseBatch`'s ``input_of``, ``start_of``).  The records
+    and inputs are estimated against :data:`~elevib.sim.limits.MEMORY_BUDGET` before the
+    engine runs.  Raises ``ValueError`` when a response is not finite.
+
+    Examples
+    --------
+    >>> from elevib.sim.model.params import load_parameters
+    >>> from elevib.sim.cases.run import Settings, case_system, response
+    >>> p, s = load_parameters(), Settings(duration=2.0)
+    >>> cars = [case_system(p, s), case_system(p, s.replace(height=-p.l2))]
+    >>> rails = [Rail(p, "stepped", 1e-3), Rail(p, "stepped", 1e-3, settings=s.replace(
+    ...     initial_state="static"))]
+    >>> plan = plan_cases(cars, rails, [0, 1], [0, 1], "unilateral", s)
+    >>> y = case_batch_responses(plan)
+    >>> ref = response(p, settings=s.replace(height=-p.l2, initial_state="static")).y[0]
+    >>> bool(abs(y[1] - ref).max() <= 1e-12 * abs(ref).max()), int(plan.input_of.max())
+    (True, 0)
+    """
+    grids: dict[tuple, list[int]] = {}  # (system, duration, fs) -> its cases, in order
+    for c, (j, k) in enumerate(zip(plan.sys_of.tolist(), plan.rail_of.tolist(), strict=True)):
+        s = plan.rail_settings(k)
+        grids.setdefault((j, s.duration, s.fs), []).append(c)
+    out: list = [None] * plan.n_cases
+    if not grids:
+        return out
+    inputs = _Inputs(plan)
+    records = sum(len(cs) * samples(d, fs) for (_, d, fs), cs in grids.items()) * 8
+    held = rail_bytes(inputs.get(int(plan.rail_of[0]))[1]) * (int(plan.input_of.max()) + 1)
+    if records + held > MEMORY_BUDGET:
+        raise LimitError(
+            f"{plan.n_cases} full responses: about {(records + held) / 2**20:.0f} MiB of records "
+            f"and rails, over the budget of {MEMORY_BUDGET / 2**20:.0f} MiB (fewer cases or a "
+            "shorter record)"
+        )
+    for (j, duration, fs), cases in grids.items():
+        ks = plan.rail_of[cases].tolist()
+        batch = Batch.of(
+            plan.systems[j],
+            [inputs.get(k)[1] for k in ks],
+            time_grid(duration, fs),
+            x0=np.array([inputs.start(j, k) for k in ks]),
+            output=output,
+        )
+        y = responses(batch)
+        if not np.all(np.isfinite(y)):
+            raise ValueError(
+                "the response is not finite: the parameters make the model numerically "
+                "singular (check the ratios of the masses, stiffnesses and damping)"
+            )
+        for c, row in zip(cases, y, strict=True):
+            out[c] = row
     return out
 
 
