@@ -1,16 +1,25 @@
-"""The case planner: many cases -> distinct systems, rails and start states -> engine -> metric.
+"""The case planner: many cases -> distinct systems, rails and start states -> engine -> metric
+or record.
 
-A study of many cases (a design map, a sweep over a property of the car) names each case by a
-system and a rail.  :func:`plan_cases` checks the rails (their model, amplitude and budget) and
-keeps the cases as indices into the distinct systems and the distinct rails
-(:class:`CaseBatch`); :func:`case_batch_metrics` then builds the rails' inputs by the rail layer
-(:func:`sim.cases.run.case_inputs`, with the study's ``settings``), a chunk of rails at a time
-within a memory budget, their start states by :func:`sim.cases.run.initial_state` (stacked by
-:func:`sim.cases.run.start_states` where every system meets every rail), and hands each group
-of cases to :func:`sim.cases.run.case_metrics`, i.e. to the engine interface
-(:func:`sim.engines.dispatch.responses`), which picks the engine.
+A study of many cases (a design map, a sweep over a property of the car, the report's readings
+of Section 8, the tyre stiffnesses of the contact section, the surveyed rails at many speeds)
+names each case by a system and a rail.  :func:`plan_cases` finds the rails that read the same
+inputs and the same start (its one dedup), checks each distinct rail (model, amplitude and
+budget) and keeps the cases as indices into the systems and the rails (:class:`CaseBatch`).  A
+rail is a rail model and amplitude or surveyed rails (:meth:`Rail.surveyed`), on the study's
+distribution and settings or its own (a record of another length, another start, lead or
+period).  The inputs are built by the rail layer (:func:`sim.cases.run.case_inputs`,
+:func:`sim.rails.survey.survey_case_inputs`), each distinct one once, and the start states by
+:func:`sim.cases.run.initial_state`, once for systems of the same dynamics.  Then:
 
-How the cases are grouped into engine calls:
+* :func:`case_batch_metrics`: the metric of every case, the rails built a chunk at a time within
+  a memory budget (start states stacked by :func:`sim.cases.run.start_states` where every system
+  meets every rail), each group of cases handed to :func:`sim.cases.run.case_metrics`, i.e. to
+  the engine interface (:func:`sim.engines.dispatch.responses`), which picks the engine;
+* :func:`case_batch_responses`: the full record of every case, the cases of one system on one
+  grid in one call of the engine interface (a system's full responses: the recurrences).
+
+How :func:`case_batch_metrics` groups the cases into engine calls:
 
 * every system with every rail, rail-major, on at most :data:`CROSS_RAILS` rails (``product``:
   Fig. 14's four rail models against the same cars, a map over two properties of the car on
@@ -224,11 +233,13 @@ def plan_cases(
             raise ValueError(
                 "plan_cases: a rail without its own distribution and settings needs the study's"
             )
+    for r in rails:
+        if r.survey is None:
+            check_case(r.excitation, r.distribution or distribution, r.amplitude)
     input_of, start_of = _dedup(rails, distribution, settings)
     for k in np.unique(input_of, return_index=True)[1]:
         r = rails[k]
         if r.survey is None:
-            check_case(r.excitation, r.distribution or distribution, r.amplitude)
             check_budget(r.params, r.excitation, r.settings or settings)
     together = bool(
         together
