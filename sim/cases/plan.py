@@ -412,6 +412,7 @@ def case_batch_metrics(plan: CaseBatch, budget: int = RAIL_BYTES) -> np.ndarray:
         groups.setdefault(k, []).append(c)
     keys = list(groups)
     step = max(1, int(budget // rail_bytes(inputs.get(keys[0])[1])))
+    inputs.drop()  # the rail that sized the chunks is built again in its chunk (as before)
     per_case = len(groups) > 1 and len(groups) * 4 > plan.n_cases
     for i in range(0, len(keys), step):
         chunk = keys[i : i + step]
