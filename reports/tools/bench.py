@@ -603,7 +603,7 @@ def bench_public_call() -> dict:
     )
     ref = response(*case, s, outputs="x")["x"]
     y = np.atleast_2d(y.outputs)[0]
-    out["control_forced_response_s"] = _best(with_control, repeat=3)
+    out["control_forced_response_s"] = _best(with_control, repeat=5)
     out["control_max_difference_rel_x"] = float(np.max(np.abs(y - ref)) / np.max(np.abs(ref)))
     # against the public call with nothing kept: the call a python-control user would replace
     out["control_over_public"] = out["control_forced_response_s"] / out["public_cold_lapack_s"]
