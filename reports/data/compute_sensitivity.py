@@ -21,14 +21,13 @@ from __future__ import annotations
 
 import math
 
-from elevib.reports.data.sweep_ranges import DISTRIBUTION, H_REF
+from elevib.reports.data.sweep_ranges import H_REF
 from elevib.reports.results import readings as rd
-from elevib.sim.cases.run import case_inputs, temporal_period
+from elevib.sim.cases.plan import Rail
 from elevib.sim.cases.settings import Settings
-from elevib.sim.engines.solver import sample_input, time_grid
 from elevib.sim.model.params import Parameters
 from elevib.sim.rails.envelope import envelope_length, finite_rise
-from elevib.sim.rails.excitation import EXCITATIONS, make_profile, rail_inputs
+from elevib.sim.rails.excitation import EXCITATIONS, make_profile
 
 #: The rail models with steps, which a finite rise changes.
 SHAPED = ("stepped", "pulsed")
@@ -49,25 +48,17 @@ INPUTS = (
 )
 
 
-def _shaped_rails(shape, amplitude: float = H_REF):
-    """A rails function for :mod:`reports.results.readings`: the stepped and pulsed profiles at
-    ``amplitude`` [m] passed through ``shape(profile, p)`` (the others as printed)."""
-    made: dict = {}
+def _ramp_rails(s: Settings, length: float, amplitude: float = H_REF):
+    """The planner's rails for :mod:`reports.results.readings`: each step and pulse of the
+    stepped and pulsed profiles at ``amplitude`` [m] a straight ramp over ``length`` [m]
+    (:func:`sim.rails.envelope.finite_rise`, a profile of the planner's :class:`Rail`), the
+    other models as printed."""
 
-    def rails(p: Parameters, ex: str, sh: Settings):
+    def rails(p: Parameters, ex: str) -> Rail:
         if ex not in SHAPED:
-            return case_inputs(p, ex, DISTRIBUTION, amplitude, sh)
-        key = (ex, p.v0, p.delta_l, p.l1, p.l2, p.r0, sh)
-        if key not in made:
-            prof = shape(make_profile(ex, amplitude, p.delta_l, sh.period), p)
-            t_input = sh.duration
-            if sh.initial_state == "periodic":
-                t_input = max(t_input, temporal_period(p, ex, sh))
-            u = rail_inputs(
-                "user", DISTRIBUTION, None, p, t_input, sh.fs, profile=prof, lead=sh.lead
-            )
-            made[key] = u, sample_input(u, time_grid(sh.duration, sh.fs))
-        return made[key]
+            return Rail(p, ex, amplitude)
+        prof = finite_rise(make_profile(ex, amplitude, p.delta_l, s.period), length=length)
+        return Rail(p, ex, amplitude, profile=prof)
 
     return rails
 
@@ -105,8 +96,7 @@ def compute_sensitivity(p: Parameters, s: Settings) -> dict:
     ins_h = [-q.l2 for q in ps[:-2]] + [-p.l2, -p.l2 + dh]
     lims = rd.limit_amplitudes(ps, s, lit_h, ins_h)
     c = envelope_length(p.r0, H_REF)
-    ramp = _shaped_rails(lambda prof, q: finite_rise(prof, length=c))
-    ramped = rd.limit_amplitudes([p], s, rails=ramp)
+    ramped = rd.limit_amplitudes([p], s, rails=_ramp_rails(s, c))
     d_ln = math.log(1 + EPS) - math.log(1 - EPS)
     rows = []
     for reading in ("literal", "instrument"):
@@ -150,15 +140,15 @@ def finite_rise_limits(p: Parameters, s: Settings, max_iter: int = 12) -> dict:
     {model: the rise time of a step of the limit amplitude}}, ``radius_mm``.
     """
     base = rd.limit_amplitudes([p], s)
+    env = s.replace(rise="envelope")
     out: dict = {"iterations": {}, "rise_time_ms": {}, "radius_mm": p.r0 * 1e3}
     for reading in ("literal", "instrument"):
         H = dict(base[reading][0])
         for it in range(1, max_iter + 1):  # noqa: B007 (the count is reported)
             got = {}
             for m in ("stepped", "pulsed"):
-                h = H[m] * 1e-3
-                env = _shaped_rails(lambda prof, q: finite_rise(prof, radius=q.r0), h)
-                lim = rd.limit_amplitudes([p], s, rails=env, readings=(reading,), amplitude=h)
+                h = H[m] * 1e-3  # the roller's envelope over each step (rise = envelope)
+                lim = rd.limit_amplitudes([p], env, readings=(reading,), amplitude=h)
                 got[m] = lim[reading][0][m]
             moved = max(abs(got[m] / H[m] - 1) for m in got)
             H.update(got)

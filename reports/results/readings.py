@@ -9,36 +9,34 @@
 
 The model is linear in the rail amplitude ``H``: each car and rail model is simulated once at
 ``H = 1 mm`` and the limit amplitude is the limit over the metric per mm (``tests/test_solver.py``
-checks the linearity).  Every case of a call runs in one call of the engine interface
-(:func:`sim.engines.dispatch.responses`, which takes the block engine for the reduction): the
-systems' matrices in one vectorised call, the recurrences as matrix products over all the
-cases.
+checks the linearity).  The cases of a call, every car on every rail model, are planned by the
+case planner (:func:`sim.cases.plan.plan_cases`: the rails that are the same numbers, cars that
+differ only where the rails do not read them, built once) and run by
+:func:`sim.cases.plan.case_batch_metrics` in one call of the engine interface
+(:func:`sim.engines.dispatch.responses`, which takes the block engine for the reduction) while
+their distinct rails fit its budget: the systems' matrices in one vectorised call, the
+recurrences as matrix products over all the cases.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
 from elevib.reports.data.sweep_ranges import DISTRIBUTION, H_REF, WARMUP_S
-from elevib.sim.cases.run import (
-    case_inputs,
-    case_metrics,
-    case_systems,
-    initial_state,
-    start_states,
-)
+from elevib.sim.cases.plan import Rail, case_batch_metrics, plan_cases
+from elevib.sim.cases.run import case_systems
 from elevib.sim.cases.settings import Settings
-from elevib.sim.engines.dispatch import Batch, responses
-from elevib.sim.engines.solver import time_grid
 from elevib.sim.model.params import Parameters
 from elevib.sim.rails.excitation import EXCITATIONS
 from elevib.sim.readings import metrics as mt
 from elevib.sim.readings import weighting as wt
 from elevib.sim.readings.metrics import GBT10058_LIMITS, LIMIT
 
-#: Steady running weighted before the evaluated record starts [s] (as the instrument reading).
+#: A function ``(p, excitation) -> Rail``: the planner's rail of car ``p`` on a rail model
+#: (:class:`sim.cases.plan.Rail`, at the amplitude the metric is divided by).
+RailsOf = Callable[[Parameters, str], Rail]
 
 
 def _systems(ps: Sequence[Parameters], heights: Sequence[float], sh: Settings) -> list:
@@ -53,47 +51,36 @@ def _systems(ps: Sequence[Parameters], heights: Sequence[float], sh: Settings) -
     return out
 
 
-def _default_rails():
-    """:func:`sim.cases.run.case_inputs` at 1 mm (unilateral), each rail made once per call: the
-    rails depend on the car only through its speed, bracket spacing and shoe positions."""
-    made: dict = {}
-
-    def rails(p: Parameters, ex: str, sh: Settings):
-        key = (ex, p.v0, p.delta_l, p.l1, p.l2, sh)
-        if key not in made:
-            made[key] = case_inputs(p, ex, DISTRIBUTION, H_REF, sh)
-        return made[key]
-
-    return rails
+def _plan(ps, systems, excitations, rails: RailsOf | None, amplitude: float, sh: Settings):
+    """Every car on every rail model, rail-major (case ``k * len(ps) + j``: car ``j`` on model
+    ``k``), a rail a case: the planner finds the rails that are the same numbers (the cars that
+    differ only where the rails do not read them) and builds each once."""
+    rails = rails or (lambda p, ex: Rail(p, ex, amplitude))
+    n = len(ps)
+    runs = [rails(p, ex) for ex in excitations for p in ps]
+    sys_of = np.tile(np.arange(n), len(excitations))
+    return plan_cases(systems, runs, sys_of, np.arange(len(runs)), DISTRIBUTION, sh)
 
 
 def literal_per_mm(
     ps: Sequence[Parameters],
     s: Settings,
     heights: Sequence[float] | None = None,
-    rails=None,
+    rails: RailsOf | None = None,
     amplitude: float = H_REF,
 ) -> np.ndarray:
     """The literal metric per mm of ``H`` [m/s² per mm], ``(len(EXCITATIONS), len(ps))``.
 
-    ``heights``: the output height of each car (default ``s.height``); ``rails``: a function
-    ``(p, excitation, settings) -> (u, sampled)`` giving the rails at 1 mm (default
-    :func:`sim.cases.run.case_inputs`, unilateral); ``amplitude``: the ``H`` [m] of the rails given
-    (the metric is divided by it).
+    ``heights``: the output height of each car (default ``s.height``); ``rails``: the
+    planner's rail of a car on a rail model (:data:`RailsOf`; default ``Rail(p, excitation,
+    amplitude)``: the model as ``s`` makes it, unilateral); ``amplitude``: the ``H`` [m] of the
+    rails (the metric is divided by it).  One case planner (:func:`sim.cases.plan.plan_cases`,
+    :func:`~sim.cases.plan.case_batch_metrics`): every case in one call of the engine interface.
     """
     heights = [s.height] * len(ps) if heights is None else list(heights)
-    rails = rails or _default_rails()
-    systems = _systems(ps, heights, s)
-    t = time_grid(s.duration, s.fs)
-    sys_all, inputs, x0 = [], [], []
-    for ex in EXCITATIONS:
-        for p, sy in zip(ps, systems, strict=True):
-            u, sampled = rails(p, ex, s)
-            sys_all.append(sy)
-            inputs.append(sampled)
-            x0.append(start_states([sy], np.asarray(u.right)[:, 0], s)[0])
-    m = case_metrics(sys_all, inputs, t, np.array(x0), s)
-    return np.asarray(m).reshape(len(EXCITATIONS), len(ps)) / (amplitude * 1e3)
+    plan = _plan(ps, _systems(ps, heights, s), EXCITATIONS, rails, amplitude, s)
+    m = case_batch_metrics(plan)
+    return m.reshape(len(EXCITATIONS), len(ps)) / (amplitude * 1e3)
 
 
 def _instrument_reduce(n0: int, fs: float):
@@ -112,29 +99,21 @@ def instrument_per_mm(
     ps: Sequence[Parameters],
     s: Settings,
     heights: Sequence[float] | None = None,
-    rails=None,
+    rails: RailsOf | None = None,
     amplitude: float = H_REF,
     excitations: Sequence[str] = EXCITATIONS,
 ) -> np.ndarray:
     """The instrument's ISO 18738-1 max and A95 per mm of ``H`` [m/s² per mm],
     ``(len(excitations), len(ps), 2)``; ``heights`` default ``-l2`` of each car;
-    ``excitations`` the rail models (default all four)."""
+    ``excitations`` the rail models (default all four); ``rails``, ``amplitude``: as
+    :func:`literal_per_mm`.  The periodic start and the warm-up (:data:`WARMUP_S`) are the
+    study's settings; each record is weighted and reduced by the planner's ``reduce``."""
     heights = [-p.l2 for p in ps] if heights is None else list(heights)
     sh = s.replace(initial_state="periodic", duration=s.duration + WARMUP_S)
-    rails = rails or _default_rails()
-    systems = _systems(ps, heights, sh)
-    t = time_grid(sh.duration, sh.fs)
-    sys_all, inputs, x0 = [], [], []
-    for ex in excitations:
-        for p, sy in zip(ps, systems, strict=True):
-            u, sampled = rails(p, ex, sh)
-            sys_all.append(sy)
-            inputs.append(sampled)
-            x0.append(initial_state(sy, u, p, ex, sh))
+    plan = _plan(ps, _systems(ps, heights, sh), excitations, rails, amplitude, sh)
     n0 = int(round(WARMUP_S * s.fs))
-    batch = Batch.of(sys_all, inputs, t, x0=np.array(x0))
-    m = responses(batch, reduce=_instrument_reduce(n0, s.fs))
-    return np.asarray(m).reshape(len(excitations), len(ps), 2) / (amplitude * 1e3)
+    m = case_batch_metrics(plan, reduce=_instrument_reduce(n0, s.fs))
+    return m.reshape(len(excitations), len(ps), 2) / (amplitude * 1e3)
 
 
 def limit_amplitudes(
@@ -142,7 +121,7 @@ def limit_amplitudes(
     s: Settings,
     literal_heights: Sequence[float] | None = None,
     floor_heights: Sequence[float] | None = None,
-    rails=None,
+    rails: RailsOf | None = None,
     readings: tuple[str, ...] = ("literal", "instrument"),
     amplitude: float = H_REF,
 ) -> dict[str, list[dict[str, float]]]:
@@ -176,6 +155,7 @@ def typical_factor(limits: dict[str, float], paper: dict[str, float]) -> float:
 
 __all__ = [
     "LIMIT",
+    "RailsOf",
     "instrument_per_mm",
     "limit_amplitudes",
     "literal_per_mm",

@@ -64,12 +64,18 @@ from elevib.sim.cases.settings import Settings, samples
 from elevib.sim.engines.batch import check_grid
 from elevib.sim.engines.block import fill_modal_forms, modal_plans, restrict_plan
 from elevib.sim.engines.dispatch import Batch, responses
-from elevib.sim.engines.solver import MAX_MODAL_CONDITION, time_grid
+from elevib.sim.engines.solver import MAX_MODAL_CONDITION, sample_input, time_grid
 from elevib.sim.limits import MEMORY_BUDGET, LimitError
 from elevib.sim.model.params import Parameters
 from elevib.sim.model.system import LinearSystem
-from elevib.sim.rails.envelope import rail_profile
-from elevib.sim.rails.excitation import channel_offsets, distribution_signs
+from elevib.sim.rails.envelope import ARC_SEGMENTS, STEPPED_MODELS, rail_profile
+from elevib.sim.rails.excitation import (
+    DEFAULT_PERIODS,
+    channel_offsets,
+    distribution_signs,
+    make_profile,
+    rail_inputs,
+)
 from elevib.sim.rails.rail_samples import read_many, sample_rails_many
 from elevib.sim.rails.survey import Rails, survey_case_inputs
 
@@ -127,6 +133,13 @@ class Rail:
     survey : Rails, optional
         Surveyed rails (:mod:`sim.rails.survey`): the inputs of
         :func:`sim.rails.survey.survey_case_inputs`.
+    profile : PeriodicPiecewiseLinear, optional
+        The profile the roller meets, given: a shape that neither the rail models nor the
+        settings' ``rise`` make (a straight ramp over each step,
+        :func:`sim.rails.envelope.finite_rise` with ``length``), made from the model
+        ``excitation`` at ``amplitude`` and of its spatial period (checked); the rails are
+        :func:`sim.rails.excitation.rail_inputs` of it, as :func:`sim.cases.run.case_rails`
+        makes them of an envelope.  ``None``: the model as the settings make it.
     """
 
     params: Parameters
@@ -135,6 +148,7 @@ class Rail:
     distribution: str | None = None
     settings: Settings | None = None
     survey: Rails | None = None
+    profile: object | None = None
 
     @classmethod
     def surveyed(cls, params: Parameters, rails: Rails, settings: Settings | None = None) -> Rail:
@@ -236,17 +250,19 @@ def plan_cases(
     for r in rails:
         if r.survey is None:
             check_case(r.excitation, r.distribution or distribution, r.amplitude)
+            if r.profile is not None:
+                _check_profile(r, r.settings or settings)
     input_of, start_of = _dedup(rails, distribution, settings)
     for k in np.unique(input_of, return_index=True)[1]:
         r = rails[k]
         if r.survey is None:
-            check_budget(r.params, r.excitation, r.settings or settings)
+            check_budget(r.params, r.excitation, _budget_settings(r, r.settings or settings))
     together = bool(
         together
         and n_r == sys_of.size
         and np.array_equal(rail_of, np.arange(n_r))
         and len({(r.excitation, r.amplitude, r.params.delta_l) for r in rails}) == 1
-        and all(r.distribution is r.settings is r.survey is None for r in rails)
+        and all(r.distribution is r.settings is r.survey is r.profile is None for r in rails)
     )
     product = bool(
         not together
@@ -278,13 +294,27 @@ def _key(x) -> object:
     return x
 
 
+def rail_car(params: Parameters, excitation: str, settings: Settings) -> tuple:
+    """The car as its rails read it: the numbers of ``params`` that
+    :func:`sim.cases.run.case_rails` (and the periodic start's period,
+    :func:`sim.cases.run.temporal_period`) read for a rail model, ``(v0, delta_l, l1, l2,
+    r0)``, ``r0`` only where the settings shape a step by the roller's envelope (``rise``).
+
+    Cars that differ elsewhere (stiffness, damping, masses, the output height) have the same
+    rails: the planner builds them once (``tests/test_readings_plan.py`` checks that no other
+    field of :class:`~elevib.sim.model.params.Parameters` moves a rail's numbers)."""
+    shaped = settings.rise != "step" and excitation in STEPPED_MODELS
+    return (params.v0, params.delta_l, params.l1, params.l2, params.r0 if shaped else None)
+
+
 def _dedup(rails, distribution, settings) -> tuple[np.ndarray, np.ndarray]:
     """The planner's one dedup of rails: ``(input_of, start_of)``, a number for each rail's
     inputs and for its inputs and start, the first rail of each numbering it.
 
     Two rails have the same inputs when they agree on everything
-    :func:`sim.cases.run.case_rails` reads: the car, the rail (model and amplitude, or the
-    survey), the distribution, the record (``duration``, ``fs``), ``lead``, ``period``,
+    :func:`sim.cases.run.case_rails` reads: the car as its rails read it (:func:`rail_car`;
+    the whole car for surveyed rails), the rail (model and amplitude, the given profile, or
+    the survey), the distribution, the record (``duration``, ``fs``), ``lead``, ``period``,
     ``rise`` and the time the rails must cover (longer for a periodic start: one whole
     period); the same start as well when they agree on ``initial_state``."""
     inputs: dict[tuple, int] = {}
@@ -296,7 +326,8 @@ def _dedup(rails, distribution, settings) -> tuple[np.ndarray, np.ndarray]:
         if r.survey is None and s.initial_state == "periodic":  # as case_rails
             t_input = max(t_input, temporal_period(r.params, r.excitation, s))
         key = (
-            _key(r.params),
+            _key(r.params) if r.survey is not None else rail_car(r.params, r.excitation, s),
+            _key(r.profile),
             r.excitation,
             r.amplitude if r.survey is None else None,
             r.distribution or distribution,
@@ -311,6 +342,44 @@ def _dedup(rails, distribution, settings) -> tuple[np.ndarray, np.ndarray]:
         input_of.append(inputs.setdefault(key, len(inputs)))
         start_of.append(starts.setdefault((key, s.initial_state), len(starts)))
     return np.array(input_of, dtype=np.int64), np.array(start_of, dtype=np.int64)
+
+
+def _profile_inputs(r: Rail, distribution: str, s: Settings) -> tuple:
+    """``(PiecewiseLinear, SampledInput)`` of a rail of a given profile (:attr:`Rail.profile`),
+    as :func:`sim.cases.run.case_rails` makes the rails of an envelope: over the record, or one
+    whole period for a periodic start."""
+    t_input = s.duration
+    if s.initial_state == "periodic":
+        t_input = max(t_input, temporal_period(r.params, r.excitation, s))
+    u = rail_inputs(
+        "user", distribution, None, r.params, t_input, s.fs, profile=r.profile, lead=s.lead
+    )
+    return u, sample_input(u, time_grid(s.duration, s.fs))
+
+
+def _check_profile(r: Rail, s: Settings) -> None:
+    """Refuse a given profile that is not the periodic shape of its rail model's period (the
+    periodic start and the budget read the model's period)."""
+    lam = s.period or DEFAULT_PERIODS[r.excitation] * r.params.delta_l
+    period = getattr(r.profile, "period", None)
+    if not (isinstance(period, float | int) and abs(period - lam) <= 1e-12 * lam):
+        raise ValueError(
+            f"Rail.profile: a periodic profile of the {r.excitation} rail's period {lam:g} m "
+            f"(settings.period or its default), got period {period!r}"
+        )
+    model = make_profile(r.excitation, 1.0, r.params.delta_l, s.period)
+    most = len(model.phases) * (ARC_SEGMENTS + 1 if r.excitation in STEPPED_MODELS else 1)
+    if len(r.profile.phases) > most:
+        raise ValueError(
+            f"Rail.profile: at most {most} knots a period (the {r.excitation} model's, each "
+            f"jump an envelope of {ARC_SEGMENTS} pieces), got {len(r.profile.phases)}"
+        )
+
+
+def _budget_settings(r: Rail, s: Settings) -> Settings:
+    """The settings a rail's budget is estimated with: a given profile counts as many knots as
+    the envelope's (:func:`_check_profile` refuses one with more)."""
+    return s if r.profile is None else s.replace(rise="envelope")
 
 
 class _Inputs:
@@ -331,6 +400,8 @@ class _Inputs:
             r, s = self.plan.rails[k], self.plan.rail_settings(k)
             if r.survey is not None:
                 self.built[i] = survey_case_inputs(r.survey, r.params, s)
+            elif r.profile is not None:
+                self.built[i] = _profile_inputs(r, self.plan.rail_distribution(k), s)
             else:
                 d = self.plan.rail_distribution(k)
                 self.built[i] = case_inputs(r.params, r.excitation, d, r.amplitude, s)
@@ -374,13 +445,16 @@ def rail_bytes(sampled) -> int:
     return max(1, sum(a.nbytes for a in arrays.values()))
 
 
-def case_batch_metrics(plan: CaseBatch, budget: int = RAIL_BYTES) -> np.ndarray:
-    """The metric (``plan.settings``) of every case of ``plan``, in case order.
+def case_batch_metrics(plan: CaseBatch, budget: int = RAIL_BYTES, reduce=None) -> np.ndarray:
+    """The metric (``plan.settings``) of every case of ``plan``, in case order, or ``reduce``'s.
 
-    The rails' inputs are built a chunk at a time, as many as ``budget`` bytes hold (measured
-    on the first rail), and dropped after their cases are computed.  The rails are the study's
-    record and start (no :attr:`Rail.settings` of their own: see
-    :func:`case_batch_responses`).
+    The rails' inputs are built a chunk at a time, as many distinct ones (``plan.input_of``) as
+    ``budget`` bytes hold (measured on the first rail), and dropped after their cases are
+    computed.  The rails are the study's record and start (no :attr:`Rail.settings` of their
+    own: see :func:`case_batch_responses`).  ``reduce``: instead of the study's metric, a
+    function of a chunk of records ``(b, N)`` giving one value or one row a case (the engine
+    interface's ``reduce``, :func:`sim.engines.dispatch.responses`); the result is then
+    ``(n_cases, ...)`` of its rows.
     """
     s = plan.settings
     if s is None or any(r.settings not in (None, s) for r in plan.rails):
@@ -389,12 +463,16 @@ def case_batch_metrics(plan: CaseBatch, budget: int = RAIL_BYTES) -> np.ndarray:
             "their own: case_batch_responses)"
         )
     t = time_grid(s.duration, s.fs)
-    out = np.full(plan.n_cases, np.nan)
     if plan.n_cases == 0:
-        return out
+        return np.full(plan.n_cases, np.nan)
+
+    def metrics(systems, sampled, x0, cross=False):
+        if reduce is None:
+            return case_metrics(systems, sampled, t, x0, s, cross=cross)
+        return responses(Batch.of(systems, sampled, t, x0=x0, cross=cross), reduce=reduce)
 
     if plan.together:
-        return _together_metrics(plan, t)
+        return _together_metrics(plan, t, metrics)
 
     inputs = _Inputs(plan)
     if plan.product:
@@ -406,7 +484,7 @@ def case_batch_metrics(plan: CaseBatch, budget: int = RAIL_BYTES) -> np.ndarray:
             else:  # initial_state's start_state, all the systems stacked
                 x0 += list(start_states(plan.systems, np.asarray(u.right)[:, 0], s))
         sampled = [b[1] for b in built]
-        return case_metrics(plan.systems, sampled, t, np.array(x0), s, cross=True)
+        return np.asarray(metrics(plan.systems, sampled, np.array(x0), cross=True))
     groups: dict[int, list[int]] = {}
     for c, k in enumerate(plan.rail_of.tolist()):
         groups.setdefault(k, []).append(c)
@@ -414,8 +492,8 @@ def case_batch_metrics(plan: CaseBatch, budget: int = RAIL_BYTES) -> np.ndarray:
     step = max(1, int(budget // rail_bytes(inputs.get(keys[0])[1])))
     inputs.drop()  # the rail that sized the chunks is built again in its chunk (as before)
     per_case = len(groups) > 1 and len(groups) * 4 > plan.n_cases
-    for i in range(0, len(keys), step):
-        chunk = keys[i : i + step]
+    parts: list[tuple[list[int], np.ndarray]] = []
+    for chunk in _chunks(keys, plan.input_of, step):
         if per_case:  # rails of (nearly) every case differ: one call, a system and a rail a case
             calls = [[(c, k) for k in chunk for c in groups[k]]]
         else:  # one call a rail, against the systems that share it
@@ -427,8 +505,28 @@ def case_batch_metrics(plan: CaseBatch, budget: int = RAIL_BYTES) -> np.ndarray:
                 sampled = [inputs.get(k)[1] for _, k in call]
             else:
                 sampled = inputs.get(call[0][1])[1]
-            out[[c for c, _ in call]] = case_metrics(systems, sampled, t, x0, s)
+            parts.append(([c for c, _ in call], np.asarray(metrics(systems, sampled, x0))))
         inputs.drop()
+    first = parts[0][1]
+    out = np.full((plan.n_cases, *first.shape[1:]), np.nan, dtype=first.dtype)
+    for cases, values in parts:
+        out[cases] = values
+    return out
+
+
+def _chunks(keys: list[int], input_of: np.ndarray, step: int) -> list[list[int]]:
+    """``keys`` (rails, in order) cut into runs that hold at most ``step`` distinct inputs
+    (``input_of``): what a chunk holds is its distinct inputs, each built once."""
+    out: list[list[int]] = []
+    held: set[int] = set()
+    for k in keys:
+        i = int(input_of[k])
+        if out and (i in held or len(held) < step):
+            out[-1].append(k)
+        else:
+            out.append([k])
+            held = set()
+        held.add(i)
     return out
 
 
@@ -493,10 +591,10 @@ def case_batch_responses(plan: CaseBatch, output: str = "a_h") -> list[np.ndarra
     return out
 
 
-def _together_metrics(plan: CaseBatch, t: np.ndarray) -> np.ndarray:
+def _together_metrics(plan: CaseBatch, t: np.ndarray, metrics) -> np.ndarray:
     """:func:`case_batch_metrics` of a ``together`` plan (see :func:`plan_cases`): the cases in
-    chunks of :data:`RAIL_CHUNK`, in order; one system shared by every case is given to the
-    engine as one (its plan made once)."""
+    chunks of :data:`RAIL_CHUNK`, in order, each chunk's by ``metrics(systems, inputs, x0)``;
+    one system shared by every case is given to the engine as one (its plan made once)."""
     s = plan.settings
     shared = plan.systems[0] if len(plan.systems) == 1 else None
     systems = [plan.systems[j] for j in plan.sys_of]
@@ -511,7 +609,7 @@ def _together_metrics(plan: CaseBatch, t: np.ndarray) -> np.ndarray:
             engine_part = shared or sys_part
         else:
             engine_part = live[0] if shared else live[i : i + RAIL_CHUNK]
-        out.append(case_metrics(engine_part, inputs, t, x0, s))
+        out.append(np.asarray(metrics(engine_part, inputs, x0)))
     return np.concatenate(out)
 
 
