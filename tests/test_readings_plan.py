@@ -332,3 +332,5 @@ def test_profile_rail_refusals() -> None:
     fine = finite_rise(make_profile("stepped", H_REF, P.delta_l), length=1e-3)
     plan = plan_cases(sy, [Rail(P, "stepped", H_REF, profile=fine)], [0], [0], DISTRIBUTION, S)
     assert plan.input_of.tolist() == [0]
+    with pytest.raises(ValueError, match="PeriodicPiecewiseLinear"):
+        plan_cases(sy, [Rail(P, "sinusoidal", H_REF, profile=fine)], [0], [0], DISTRIBUTION, S)

@@ -4,18 +4,23 @@ or record.
 A study of many cases (a design map, a sweep over a property of the car, the report's readings
 of Section 8, the tyre stiffnesses of the contact section, the surveyed rails at many speeds)
 names each case by a system and a rail.  :func:`plan_cases` finds the rails that read the same
-inputs and the same start (its one dedup), checks each distinct rail (model, amplitude and
-budget) and keeps the cases as indices into the systems and the rails (:class:`CaseBatch`).  A
-rail is a rail model and amplitude or surveyed rails (:meth:`Rail.surveyed`), on the study's
-distribution and settings or its own (a record of another length, another start, lead or
-period).  The inputs are built by the rail layer (:func:`sim.cases.run.case_inputs`,
-:func:`sim.rails.survey.survey_case_inputs`), each distinct one once, and the start states by
-:func:`sim.cases.run.initial_state`, once for systems of the same dynamics.  Then:
+inputs and the same start (its one dedup: the car as its rails read it, :func:`rail_car`, so
+cars that differ in their stiffness or mass share their rails), checks each distinct rail
+(model, amplitude and budget) and keeps the cases as indices into the systems and the rails
+(:class:`CaseBatch`).  A rail is a rail model and amplitude, a given profile of a model
+(:attr:`Rail.profile`: a shape the settings' ``rise`` does not make) or surveyed rails
+(:meth:`Rail.surveyed`), on the study's distribution and settings or its own (a record of
+another length, another start, lead or period).  The inputs are built by the rail layer
+(:func:`sim.cases.run.case_inputs`, :func:`sim.rails.survey.survey_case_inputs`), each distinct
+one once, and the start states by :func:`sim.cases.run.initial_state`, once for systems of the
+same dynamics.  Then:
 
-* :func:`case_batch_metrics`: the metric of every case, the rails built a chunk at a time within
-  a memory budget (start states stacked by :func:`sim.cases.run.start_states` where every system
-  meets every rail), each group of cases handed to :func:`sim.cases.run.case_metrics`, i.e. to
-  the engine interface (:func:`sim.engines.dispatch.responses`), which picks the engine;
+* :func:`case_batch_metrics`: the metric of every case, or a ``reduce`` of its record (one value
+  or row a case), the rails built a chunk at a time within a memory budget, counted in distinct
+  inputs (start states stacked by :func:`sim.cases.run.start_states` where every system meets
+  every rail), each group of cases handed to :func:`sim.cases.run.case_metrics` (or with its
+  ``reduce``) to the engine interface (:func:`sim.engines.dispatch.responses`), which picks the
+  engine;
 * :func:`case_batch_responses`: the full record of every case, the cases of one system on one
   grid in one call of the engine interface (a system's full responses: the recurrences).
 
@@ -71,6 +76,7 @@ from elevib.sim.model.system import LinearSystem
 from elevib.sim.rails.envelope import ARC_SEGMENTS, STEPPED_MODELS, rail_profile
 from elevib.sim.rails.excitation import (
     DEFAULT_PERIODS,
+    PeriodicPiecewiseLinear,
     channel_offsets,
     distribution_signs,
     make_profile,
@@ -90,6 +96,7 @@ __all__ = [
     "case_batch_responses",
     "plan_cases",
     "rail_bytes",
+    "rail_car",
 ]
 
 #: Most rails of a ``cross`` call (the paper's four rail models).  A product over more rails (a
@@ -139,7 +146,8 @@ class Rail:
         :func:`sim.rails.envelope.finite_rise` with ``length``), made from the model
         ``excitation`` at ``amplitude`` and of its spatial period (checked); the rails are
         :func:`sim.rails.excitation.rail_inputs` of it, as :func:`sim.cases.run.case_rails`
-        makes them of an envelope.  ``None``: the model as the settings make it.
+        makes them of an envelope (the settings' ``rise`` is not applied to it).  ``None``:
+        the model as the settings make it.
     """
 
     params: Parameters
@@ -148,7 +156,7 @@ class Rail:
     distribution: str | None = None
     settings: Settings | None = None
     survey: Rails | None = None
-    profile: object | None = None
+    profile: PeriodicPiecewiseLinear | None = None
 
     @classmethod
     def surveyed(cls, params: Parameters, rails: Rails, settings: Settings | None = None) -> Rail:
@@ -360,14 +368,21 @@ def _profile_inputs(r: Rail, distribution: str, s: Settings) -> tuple:
 def _check_profile(r: Rail, s: Settings) -> None:
     """Refuse a given profile that is not the periodic shape of its rail model's period (the
     periodic start and the budget read the model's period)."""
+    model = make_profile(r.excitation, 1.0, r.params.delta_l, s.period)
+    if not isinstance(model, PeriodicPiecewiseLinear) or not isinstance(
+        r.profile, PeriodicPiecewiseLinear
+    ):
+        raise ValueError(
+            f"Rail.profile: a PeriodicPiecewiseLinear shape of a piecewise-linear rail model "
+            f"(stepped, pulsed, triangular), got {type(r.profile).__name__} for {r.excitation}"
+        )
     lam = s.period or DEFAULT_PERIODS[r.excitation] * r.params.delta_l
-    period = getattr(r.profile, "period", None)
+    period = r.profile.period
     if not (isinstance(period, float | int) and abs(period - lam) <= 1e-12 * lam):
         raise ValueError(
             f"Rail.profile: a periodic profile of the {r.excitation} rail's period {lam:g} m "
             f"(settings.period or its default), got period {period!r}"
         )
-    model = make_profile(r.excitation, 1.0, r.params.delta_l, s.period)
     most = len(model.phases) * (ARC_SEGMENTS + 1 if r.excitation in STEPPED_MODELS else 1)
     if len(r.profile.phases) > most:
         raise ValueError(
