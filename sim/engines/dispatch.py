@@ -11,17 +11,24 @@ of ``reduce`` on chunks of responses):
                the cases of one system (:func:`sim.engines.batch.simulate_batch`)
 ``"block"``    :mod:`sim.engines.responses`: the recurrences as matrix products over
                blocks of samples, with its own extremes path (no ``(B, N)`` array)
+``"superposition"``  :mod:`sim.engines.superposition`: a weighted batch's cases (linear
+               combinations of ``K`` basis inputs of one system) as the same combinations
+               of the ``K`` basis responses (the recurrences'), one GEMM
 =============  =======================================================================
 
-All three compute the same discretisation (first-order hold, knots between samples split
-exactly), so they agree to rounding: tests/test_engines.py holds each within 1e-12 of the
-response's range of the exact one on random cases.  The word ``backend`` names the engine;
+All four compute the same discretisation (first-order hold, knots between samples split
+exactly), so they agree to rounding: tests/test_engines.py holds each within its tolerance of
+the response's range of the exact one on random cases (weighted batches: against the exact
+solver on each case's input formed explicitly).  Every backend takes every batch: the others
+run a weighted batch by forming each case's input (:func:`sim.engines.request.combine`), the
+superposition backend runs a batch without weights by the recurrences (its own basis).  The word ``backend`` names the engine;
 ``batch.method`` the recurrence algorithm inside the engines that have one (lapack|lfilter).
 
 With ``backend="auto"`` the dispatcher chooses (:func:`choose`), by the batch alone (the same
 call gives the same bits in any process): the block engine for extremes and for cases reduced
 chunk by chunk or spread over several systems; the recurrences for the full responses of one
-system.  A caller says what it needs (full responses, a reduction, extremes), not how.
+system; superposition for weighted batches.  A caller says what it needs (full responses, a
+reduction, extremes), not how.
 
 Example
 -------
@@ -46,7 +53,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from elevib.sim.engines import exact, recurrence
+from elevib.sim.engines import exact, recurrence, superposition
 from elevib.sim.engines import responses as block
 from elevib.sim.engines.request import Batch
 
@@ -57,16 +64,23 @@ BACKENDS: dict[str, Callable] = {
     "exact": exact.run,
     "recurrence": recurrence.run,
     "block": block.run,
+    "superposition": superposition.run,
 }
 
 
 def choose(batch: Batch, reduce: Callable | None = None) -> str:
     """The backend ``"auto"`` takes for ``batch`` (and whether a ``reduce`` is given).
 
+    * weights (cases combined from a shared basis): ``"superposition"``, whatever else (the
+      others form every case's input, with the knots of all its basis inputs, and run it: at
+      least a basis response's work a case, where superposition spends ``K`` basis responses,
+      kept across the batches of one basis, and a row of one GEMM a case);
     * extremes: ``"block"`` (its extremes path forms no ``(B, N)`` array);
     * the full responses of one system (no ``cross``): ``"recurrence"``;
     * otherwise (several systems, ``cross``, or a reduction): ``"block"``.
     """
+    if batch.weights is not None:
+        return "superposition"
     if batch.extremes is not None:
         return "block"
     if reduce is None and not batch.cross and batch.n_distinct_systems == 1:
@@ -88,7 +102,7 @@ def responses(
     reduce : callable, optional
         Applied to chunks of responses ``(b, N)``, one value (or row) a case; the results are
         stacked.  Not with ``batch.extremes``.
-    backend : {"auto", "exact", "recurrence", "block"}
+    backend : {"auto", "exact", "recurrence", "block", "superposition"}
         Which engine; ``"auto"``: :func:`choose`.
 
     Returns

@@ -6,7 +6,8 @@ the drives of all its cases from two BLAS products, each mode's recurrence over 
 one call); ``batch.method`` picks that call, ``scipy.signal.lfilter`` or a banded LAPACK
 solve.  A nearly defective system is run case by case by the single-case solver, which takes its
 ``"expm"`` method (inside :func:`~sim.engines.batch.simulate_batch`).  It takes systems and
-modal plans, restricted ones too (their inputs then hold the plan's channels only).
+modal plans, restricted ones too (their inputs then hold the plan's channels only), and weighted
+batches, each case's input formed (:func:`sim.engines.request.combine`), ``CHUNK`` at a time.
 
 Example
 -------
@@ -28,8 +29,8 @@ from collections.abc import Callable
 
 import numpy as np
 
-from elevib.sim.engines.batch import simulate_batch
-from elevib.sim.engines.request import Batch, empty, finish
+from elevib.sim.engines.batch import CHUNK, simulate_batch
+from elevib.sim.engines.request import Batch, by_chunks, empty, finish
 
 __all__ = ["run"]
 
@@ -46,6 +47,8 @@ def run(batch: Batch, reduce: Callable[[np.ndarray], np.ndarray] | None = None) 
     B = batch.n_cases
     if B == 0:
         return empty(batch, reduce)
+    if batch.weights is not None:  # each case's input formed, a chunk at a time
+        return by_chunks(batch, run, reduce, CHUNK)
     systems, inputs = batch.pairs()
     groups: dict[int, list[int]] = {}
     for i, s in enumerate(systems):

@@ -29,7 +29,7 @@ import numpy as np
 from elevib.sim.engines.batch import ModalPlan, check_grid
 from elevib.sim.engines.block import BLOCK, BLOCK_CHUNK, _block_chunk, fill_modal_forms, modal_plans
 from elevib.sim.engines.block_extremes import block_extremes
-from elevib.sim.engines.request import Batch
+from elevib.sim.engines.request import Batch, by_chunks, finish
 from elevib.sim.engines.solver import MAX_MODAL_CONDITION, SampledInput, simulate
 from elevib.sim.model.system import LinearSystem
 
@@ -215,16 +215,21 @@ def block_responses(
 def run(batch: Batch, reduce: Callable[[np.ndarray], np.ndarray] | None = None) -> np.ndarray:
     """The block backend (:mod:`sim.engines.dispatch`'s signature): :func:`block_responses` of
     ``batch`` (its extremes path for ``batch.extremes``).  ``batch.method`` is not used: the
-    block engine has one algorithm."""
+    block engine has one algorithm.  A weighted batch runs :data:`BLOCK_CHUNK` cases at a time,
+    each case's input formed (:func:`sim.engines.request.combine`); with ``batch.linear_map``
+    the responses are formed and mapped, then reduced (no extremes path)."""
+    if batch.weights is not None:
+        return by_chunks(batch, run, reduce, BLOCK_CHUNK)
     one = batch.n_systems == 1 and not batch.cross
     one_u = batch.n_inputs == 1 and not batch.cross
+    mapped = None if batch.linear_map is None else (lambda y: finish(y, batch, reduce))
     return block_responses(
         batch.systems[0] if one else list(batch.systems),
         batch.inputs[0] if one_u else list(batch.inputs),
         batch.t,
         x0=batch.x0,
         output=batch.output,
-        reduce=reduce,
-        extremes=batch.extremes,
+        reduce=reduce if mapped is None else mapped,
+        extremes=batch.extremes if mapped is None else None,
         cross=batch.cross,
     )
