@@ -42,7 +42,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from elevib.sim.engines.batch import ModalPlan, check_grid
-from elevib.sim.engines.solver import BACKENDS, SampledInput
+from elevib.sim.engines.solver import RECURRENCES, SampledInput
 from elevib.sim.model.system import LinearSystem
 
 __all__ = ["Batch", "by_chunks", "combine", "empty", "finish"]
@@ -73,7 +73,7 @@ class Batch:
         Ask for each case's max and min over samples ``extremes .. N - 1`` only, ``(B, 2)``.
     method : {"lfilter", "lapack"}
         The algorithm of the modal recurrences inside the engines that run them
-        (:data:`sim.engines.solver.BACKENDS`); the block engine has none.
+        (:data:`sim.engines.solver.RECURRENCES`); the block engine has none.
     weights : ndarray, shape (n_cases, K), optional
         A weighted batch (the module doc): one system, ``inputs`` the ``K`` basis inputs,
         ``x0`` their start states ``(K, n_states)``, case ``i`` the combination ``weights[i]``.
@@ -135,8 +135,8 @@ class Batch:
             raise ValueError("cross: give a sequence of systems and a sequence of inputs")
         if not cross and len(sys_t) > 1 and len(u_t) > 1 and len(sys_t) != len(u_t):
             raise ValueError(f"{len(sys_t)} systems but {len(u_t)} inputs")
-        if method not in BACKENDS:
-            raise ValueError(f"method = {method!r}: must be one of {', '.join(BACKENDS)}")
+        if method not in RECURRENCES:
+            raise ValueError(f"method = {method!r}: must be one of {', '.join(RECURRENCES)}")
         if weights is not None:
             weights = _checked_weights(weights, sys_t, u_t, cross)
         if linear_map is not None and not callable(linear_map):
