@@ -189,16 +189,17 @@ def test_coefficients_drawn_in_chunks_are_the_batch_drawn_at_once(chunk, dist, k
 
 
 def test_a_batch_larger_than_a_chunk_gives_the_same_metrics(monkeypatch):
+    from elevib.sim.engines import superposition as sp
     from elevib.sim.studies import study as sm
 
     study = _study(duration=4.0, cases=600, batch=600, kink=1e-3)
     ref = sm.run_batch(study, 0)
     # coefficient chunks that are whole reduce chunks: the same products, the same bits
-    monkeypatch.setattr(sm, "COEFF_CHUNK", 2 * sm.REDUCE_CHUNK)
+    monkeypatch.setattr(sm, "COEFF_CHUNK", 2 * sp.REDUCE_CHUNK)
     assert np.array_equal(sm.run_batch(study, 0), ref)
     # any other partition: the same numbers to round-off (BLAS blocks rows by their count)
     monkeypatch.setattr(sm, "COEFF_CHUNK", 64)
-    monkeypatch.setattr(sm, "REDUCE_BYTES", 8 * 4001 * 5)  # 5 rows at a time
+    monkeypatch.setattr(sp, "REDUCE_BYTES", 8 * 4001 * 5)  # 5 rows at a time
     np.testing.assert_allclose(sm.run_batch(study, 0), ref, rtol=1e-12, atol=0)
 
 

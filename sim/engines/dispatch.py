@@ -21,8 +21,9 @@ exactly), so they agree to rounding: tests/test_engines.py holds each within its
 the response's range of the exact one on random cases (weighted batches: against the exact
 solver on each case's input formed explicitly).  Every backend takes every batch: the others
 run a weighted batch by forming each case's input (:func:`sim.engines.request.combine`), the
-superposition backend runs a batch without weights by the recurrences (its own basis).  The word ``backend`` names the engine;
-``batch.method`` the recurrence algorithm inside the engines that have one (lapack|lfilter).
+superposition backend runs a batch without weights by the recurrences (its own basis).  The
+word ``backend`` names the engine; ``batch.method`` the recurrence algorithm inside the engines
+that have one (lapack|lfilter).
 
 With ``backend="auto"`` the dispatcher chooses (:func:`choose`), by the batch alone (the same
 call gives the same bits in any process): the block engine for extremes and for cases reduced

@@ -141,9 +141,7 @@ class Batch:
             weights = _checked_weights(weights, sys_t, u_t, cross)
         if linear_map is not None and not callable(linear_map):
             raise ValueError(f"linear_map: a callable, got {type(linear_map).__name__}")
-        batch = cls(
-            sys_t, u_t, t, None, output, bool(cross), extremes, method, weights, linear_map
-        )
+        batch = cls(sys_t, u_t, t, None, output, bool(cross), extremes, method, weights, linear_map)
         if extremes is not None and not 0 <= extremes < t.size:
             raise ValueError(f"extremes = {extremes}: must be in [0, {t.size - 1}]")
         if x0 is not None:
@@ -312,9 +310,8 @@ def combine(inputs: Sequence[SampledInput], w: np.ndarray, t: np.ndarray) -> Sam
             if m.size:
                 segs.append((u.sub_a[m], u.sub_b[m], u.sub_start[:, m], u.sub_end[:, m]))
             else:
-                segs.append(
-                    (t[k : k + 1], t[k + 1 : k + 2], u.plus[:, k : k + 1], u.minus[:, k + 1 : k + 2])
-                )
+                one = (t[k : k + 1], t[k + 1 : k + 2])  # the interval itself, linear
+                segs.append((*one, u.plus[:, k : k + 1], u.minus[:, k + 1 : k + 2]))
         cuts = np.unique(np.concatenate([np.r_[s[0], s[1]] for s in segs]))
         a, b = cuts[:-1], cuts[1:]
         va = np.zeros((n_in, a.size))

@@ -28,18 +28,20 @@ The engine
 The rail is linear in ``(d, k)``, so every case is a linear combination of ``K = 2 rails x
 n_joints x 2`` basis inputs (a unit step or a unit kink at one joint of one rail) and, the model
 and the initial state (``"rest"`` or ``"static"``) being linear, its response is the same
-combination of the ``K`` basis responses (:class:`sim.engines.batch.Basis`, computed once per speed
-with the exact solver's discretisation).  A case then costs one row of a matrix product,
-``2 N K`` flops, plus ``2 N`` comparisons for the peak-to-peak.  A PSD part is not a
-combination of a few shared inputs: each case's is simulated through the engine interface
-(:func:`sim.engines.dispatch.responses`: one system's full responses, the batched recurrences)
-and added to its joints' combination (the model is
-linear).
+combination of the ``K`` basis responses.  The cases of a batch are so a weighted batch of the
+engine interface (:func:`sim.engines.dispatch.responses` of :meth:`Batch.weighted` over
+:func:`study_batch`, the superposition backend :mod:`sim.engines.superposition`: the basis
+responses computed once per study and process with the exact solver's discretisation, and kept).
+A case then costs one row of a matrix product, ``2 N K`` flops, plus ``2 N`` comparisons for the
+peak-to-peak.  A PSD part is not a combination of a few shared inputs: each case's is simulated
+through the engine interface (one system's full responses, the batched recurrences) and added
+to its joints' combination (the model is linear).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
 
@@ -50,6 +52,7 @@ from elevib.sim.cases.run import LIMIT, Settings, case_system, initial_state, me
 from elevib.sim.engines.batch import CHUNK, Basis, modal_plan
 from elevib.sim.engines.dispatch import Batch, responses
 from elevib.sim.engines.solver import SampledInput, sample_input, time_grid
+from elevib.sim.engines.superposition import MAP_ROWS, basis_responses, reduce_chunk
 from elevib.sim.model.params import Parameters
 from elevib.sim.rails.excitation import PiecewiseLinear, SampledProfile
 from elevib.sim.rails.psd import PsdTable, grid_size, grid_values, phases, rng_for
@@ -71,6 +74,7 @@ __all__ = [
     "Tolerance",
     "random_coefficients",
     "study_basis",
+    "study_batch",
     "run_batch",
     "task",
     "wilson_interval",
@@ -239,28 +243,48 @@ def _unit_rails(study: Study, joints: np.ndarray) -> list[Rails]:
     return out
 
 
+class _BasisInputs(Sequence):
+    """The ``K`` basis inputs of a study, each sampled on ``t`` when read (the superposition
+    backend reads :data:`sim.engines.batch.CHUNK` at a time: never the ``K`` sampled inputs at
+    once); their piecewise-linear rails (a few knots each) are made once."""
+
+    def __init__(self, rails: list, t: np.ndarray) -> None:
+        self._rails, self._t = rails, t
+
+    def __len__(self) -> int:
+        return len(self._rails)
+
+    def __getitem__(self, i):
+        if isinstance(i, slice):
+            return [sample_input(u, self._t) for u in self._rails[i]]
+        return sample_input(self._rails[i], self._t)
+
+
 @lru_cache(maxsize=8)
+def study_batch(study: Study) -> Batch:
+    """The study's basis as a batch of the engine interface (cached per process: each worker
+    builds it once): one system, the ``K`` unit rails (:func:`_unit_rails`, sampled when read)
+    and their start states.  Each batch of cases is a weighted batch over it
+    (:meth:`~sim.engines.request.Batch.weighted`, rows of :func:`random_coefficients`), which
+    shares the basis responses it keeps once computed."""
+    p, s = study.params, study.settings
+    t = time_grid(s.duration, s.fs)
+    system = case_system(p, s)
+    rails = [survey_inputs(r, p, s.duration, s.fs) for r in _unit_rails(study, study.joints())]
+    x0 = np.array([initial_state(system, u, p, "stepped", s) for u in rails])
+    return Batch.of(system, _BasisInputs(rails, t), t, x0=x0.reshape(len(rails), -1))
+
+
 def study_basis(study: Study) -> Basis:
-    """The basis responses of a study (cached per process: each worker builds it once).
+    """The basis responses of a study ``(K, N)``, those the superposition backend keeps with
+    :func:`study_batch` (:func:`sim.engines.superposition.basis_responses`).
 
     The basis inputs are made :data:`sim.engines.batch.CHUNK` at a time (the chunk the engine
     interface's recurrences, :func:`sim.engines.batch.simulate_batch`, work in, so the numbers
     are the same as from one call with all of them): only the ``K x N`` responses are held,
     never the ``K`` sampled inputs.
     """
-    p, s = study.params, study.settings
-    t = time_grid(s.duration, s.fs)
-    system = case_system(p, s)
-    rails = _unit_rails(study, study.joints())
-    y = np.empty((len(rails), t.size))
-    for i in range(0, len(rails), CHUNK):
-        inputs, x0 = [], []
-        for r in rails[i : i + CHUNK]:
-            u = survey_inputs(r, p, s.duration, s.fs)
-            inputs.append(sample_input(u, t))
-            x0.append(initial_state(system, u, p, "stepped", s))
-        y[i : i + len(inputs)] = responses(Batch.of(system, inputs, t, x0=np.array(x0)))
-    return Basis(y)
+    return Basis(basis_responses(study_batch(study)))
 
 
 #: Bytes per sample of the basis build's working set besides the responses: ``CHUNK`` sampled
@@ -268,22 +292,17 @@ def study_basis(study: Study) -> Basis:
 #: (``2 n_in + 4 n_modes + n_modes + 3`` rows per case, ``n_modes <= 6`` visible mode pairs of
 #: the model), measured within 20 % (tests/test_budgets.py).
 BUILD_BYTES_PER_SAMPLE = CHUNK * (4 * 3 + 2 * 4 + 5 * 6 + 3) * 8
-#: Most combinations whose responses are held at once (:meth:`sim.engines.batch.Basis.reduce`'s
-#: chunk); fewer for long records, so that a chunk holds at most :data:`REDUCE_BYTES`.
-REDUCE_CHUNK = 256
-REDUCE_BYTES = 64 << 20
-
-
-def reduce_chunk(samples: int) -> int:
-    """Combinations whose responses (``samples`` each) are made and reduced together."""
-    return int(max(1, min(REDUCE_CHUNK, REDUCE_BYTES // (8 * samples))))
+# Most combinations whose responses are held at once: the superposition backend's chunk,
+# :func:`sim.engines.superposition.reduce_chunk` (at most ``REDUCE_CHUNK``, fewer for long
+# records, so that a chunk holds at most ``REDUCE_BYTES``; imported above for the estimate).
 
 
 #: Rows of coefficients drawn at a time (:func:`coefficient_chunks`); a multiple of
-#: :data:`REDUCE_CHUNK`, so that a batch's products are the same row blocks as in one piece.
+#: :data:`sim.engines.superposition.REDUCE_CHUNK`, so that a batch's products are the same row
+#: blocks as in one piece.
 COEFF_CHUNK = 1 << 14
-#: Rows weighted at a time (:func:`weighted_basis`).
-WEIGHT_ROWS = 16
+#: Basis responses weighted at a time (the superposition backend's ``linear_map`` rows).
+WEIGHT_ROWS = MAP_ROWS
 
 
 def _psd_case_bytes(study: Study) -> float:
@@ -495,22 +514,25 @@ def psd_responses(study: Study, phi: np.ndarray) -> np.ndarray:
 
 
 @lru_cache(maxsize=8)
-def weighted_basis(study: Study) -> Basis:
-    """The basis responses of :func:`study_basis` weighted as the study's settings say.
+def weighting_map(study: Study) -> Callable[[np.ndarray], np.ndarray] | None:
+    """The study's weighting as a linear map of responses (one object a study, so that the
+    superposition backend keeps the weighted basis once made), ``None`` for no weighting.
 
     The weighting (:func:`sim.readings.weighting.apply`: interpolation, a causal filter from rest,
     decimation) is linear and time-invariant on the whole record, so the weighted response of a
     combination ``c @ y`` is ``c @ weighted(y)`` to round-off: one filter run per basis input
-    instead of one per case.
+    instead of one per case (each row as alone).
     """
-    basis, s = study_basis(study), study.settings
+    s = study.settings
     if s.weighting == "none":
-        return basis
+        return None
     w = {"wd": _weighting.WD}[s.weighting]  # the weightings sim.cases.run.metric applies
-    y = np.empty_like(basis.y)
-    for i in range(0, y.shape[0], WEIGHT_ROWS):  # row by row, as each alone
-        y[i : i + WEIGHT_ROWS] = _weighting.apply(basis.y[i : i + WEIGHT_ROWS], s.fs, w)
-    return Basis(y)
+    fs = s.fs
+
+    def weighted(y: np.ndarray) -> np.ndarray:
+        return _weighting.apply(y, fs, w)
+
+    return weighted
 
 
 def _reducer(study: Study, weighted: bool = False):
@@ -526,8 +548,7 @@ def _reducer(study: Study, weighted: bool = False):
 
 def run_batch(study: Study, b: int) -> np.ndarray:
     """The metric [m/s^2] of every case of batch ``b`` (a pure function of its arguments)."""
-    basis = study_basis(study)
-    s = study.settings
+    base = study_batch(study)
     out = []
     if study.spec.psd is not None:
         # Phases drawn chunk after chunk are the same numbers as one draw of the whole batch.
@@ -537,14 +558,11 @@ def run_batch(study: Study, b: int) -> np.ndarray:
             for i in range(0, c.shape[0], step):
                 cc = c[i : i + step]
                 phi = phases(rng, (cc.shape[0], 2), n_grid)
-                out.append(reduce(cc @ basis.y + psd_responses(study, phi)))
+                out.append(reduce(responses(base.weighted(cc)) + psd_responses(study, phi)))
         return np.concatenate(out)
-    rows = reduce_chunk(basis.y.shape[1])
+    reduce, weighting = _reducer(study, weighted=True), weighting_map(study)
     for c in coefficient_chunks(study, b):
-        if s.metric == "literal" and s.weighting == "none":
-            out.append(basis.peak_to_peak(c, skip=int(round(s.skip * s.fs)), chunk=rows))
-        else:
-            out.append(weighted_basis(study).reduce(c, _reducer(study, weighted=True), rows))
+        out.append(responses(base.weighted(c, linear_map=weighting), reduce))
     return np.concatenate(out)
 
 

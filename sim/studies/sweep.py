@@ -6,9 +6,9 @@ pairs as it goes, computed a chunk of points at a time through the engine interf
 metric, its extremes only), planned by :mod:`sim.cases.plan`: a property of the car (k2,
 load) as every rail model against the same cars, the speed and the spacing as a rail a point,
 sampled together (:func:`sim.rails.rail_samples.sample_rails_many`); or, for an amplitude
-sweep whose metric needs the whole record, one response by the solver's recurrence and a
-superposition (:class:`sim.engines.batch.Basis`), so that memory stays at a few records
-whatever the number of points.
+sweep whose metric needs the whole record, a weighted batch (the unit rail's response
+scaled: the superposition backend, :mod:`sim.engines.superposition`), so that memory stays at
+a few records whatever the number of points.
 """
 
 from __future__ import annotations
@@ -33,7 +33,6 @@ from elevib.sim.cases.run import (
     metric_rows,
     resolution_check,
 )
-from elevib.sim.engines.batch import Basis
 from elevib.sim.engines.block import fill_modal_forms
 from elevib.sim.engines.dispatch import Batch, responses
 from elevib.sim.engines.solver import RECURRENCES, time_grid
@@ -173,13 +172,13 @@ def _metrics_one(
     method: str,
 ) -> np.ndarray:
     """The metric of every value for one rail model (amplitude, velocity, spacing), through
-    the engine interface (an amplitude sweep's record: :class:`sim.engines.batch.Basis`).
+    the engine interface (an amplitude sweep: a weighted batch of the unit rail).
 
     Rails that the variable does not change are built once; the speed and the spacing are
     planned as a rail a point (:func:`sim.cases.plan.plan_cases` with ``together``: one system
     for velocity; the eigen-decompositions stacked in one call).  An amplitude only scales the
     unit-amplitude rails, so an amplitude sweep is one response and a superposition (its
-    extremes scaled, or :class:`sim.engines.batch.Basis`): the initial states of
+    extremes scaled, or a weighted batch, :mod:`sim.engines.superposition`): the initial states of
     :class:`Settings` are all linear in the rails.
     """
     t = time_grid(settings.duration, settings.fs)
@@ -220,8 +219,8 @@ def _metrics_one(
             ptp = np.where(c >= 0.0, hi - lo, lo - hi)
             if np.all(np.isfinite(ptp)):  # else metric() says what is wrong
                 return ptp
-        basis = Basis.build(system, [sampled], t, x0=x0[None, :], method=method)
-        return basis.reduce(c[:, None], rows)
+        scaled = Batch.of(system, sampled, t, x0=x0[None, :], method=method, weights=c[:, None])
+        return responses(scaled, rows)  # the superposition backend: c times the unit response
     shared = case_system(params, settings) if variable == "velocity" else None  # else spacing
     ps = _variants(params, variable, [v * scale for v in values])
     if shared:
