@@ -1,6 +1,8 @@
 """One engine interface (sim.engines.dispatch): what each backend accepts and refuses, and the
 conformance of every backend to the exact solver on random cases."""
 
+from collections.abc import Sequence
+
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, assume, given, settings
@@ -16,7 +18,7 @@ from elevib.sim.cases.run import (
 from elevib.sim.engines.batch import modal_plan
 from elevib.sim.engines.block import restrict_plan
 from elevib.sim.engines.dispatch import BACKENDS, Batch, choose, responses
-from elevib.sim.engines.solver import simulate, time_grid
+from elevib.sim.engines.solver import sample_input, simulate, time_grid
 from elevib.sim.limits import RANGES
 from elevib.sim.model.params import load_parameters
 
@@ -315,3 +317,180 @@ def test_the_planner_refuses_bad_cases_before_building_anything():
         plan_cases([sys_], [Rail(P, "stepped", 1e-3)], [0, 0], [0], "unilateral", S)
     with pytest.raises(ValueError, match="amplitude"):
         plan_cases([sys_], [Rail(P, "stepped", 1.0)], [0], [0], "unilateral", S)
+
+
+# ---- weighted batches: the superposition backend, and the others forming each case's input ----
+
+
+def _formed(us, w):
+    """``sum_k w[k] us[k]`` as a PiecewiseLinear on the union of the knots (independent of
+    sim.engines.request.combine): each input's one-sided limits at its own knots, its value
+    (continuous there) at the others'.  Knots of different inputs closer than 1e-9 of a
+    sample step are one knot (``k h`` of one rail, the same time computed otherwise by
+    another: else one input's jump would land on the other's knot before its own)."""
+    from elevib.sim.rails.excitation import PiecewiseLinear
+
+    tol = 1e-9 * (T[1] - T[0])
+    knots = np.unique(np.concatenate([u.t for u in us]))
+    knots = knots[np.r_[True, np.diff(knots) > tol]]
+    left = np.zeros((us[0].left.shape[0], knots.size))
+    right = np.zeros_like(left)
+    for c, u in zip(w, us, strict=True):
+        at = np.clip(np.searchsorted(u.t, knots), 1, u.t.size - 1)
+        at = np.where(np.abs(u.t[at - 1] - knots) < np.abs(u.t[at] - knots), at - 1, at)
+        own = np.abs(u.t[at] - knots) <= tol
+        lv, rv = u(knots), u(knots)
+        lv[:, own] = u.left[:, at[own]]
+        rv[:, own] = u.right[:, at[own]]
+        left += c * lv
+        right += c * rv
+    return PiecewiseLinear(knots, left, right)
+
+
+basis_rail = st.tuples(
+    _in_range("velocity", 0.5, 8.0),  # the rail's v0 (the car's stays): knots off the grid
+    st.sampled_from(EXCITATIONS),
+    st.sampled_from(["parallel", "symmetrical", "unilateral"]),
+    _in_range("amplitude", 1e-5, 5e-3),
+)
+
+
+@settings(max_examples=8, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    car=case,
+    rails=st.lists(basis_rail, min_size=1, max_size=4),
+    n=st.integers(1, 5),
+    seed=st.integers(0, 2**32 - 1),
+    output=st.sampled_from(OUTPUTS),
+    start=st.integers(0, T.size - 1),
+)
+def test_weighted_batches_give_the_exact_responses_of_their_formed_inputs(
+    car, rails, n, seed, output, start
+):
+    """A weighted batch (one car, K basis rails with their start states, B random combinations,
+    some weights zero) by every backend, full responses and extremes, against the exact solver
+    on each case's input formed explicitly (the knots' union), within :data:`TOL` of the range;
+    a response that is a difference of parts far larger than itself within TOL of a thousandth
+    of its parts' (each basis rail's range, feed-through and range on one side, as
+    :func:`_scales`), weighted by ``|w|``."""
+    v0, k2, c2, L, load, _, _, _, state = car
+    p = P.replace(v0=v0, k2=k2, c2=c2).with_spacing(L).with_load(load)
+    s = S.replace(initial_state=state)
+    sys_ = case_system(p, s)
+    us, sampled, x0 = [], [], []
+    for v, ex, dist, amp in rails:
+        u, su = case_inputs(p.replace(v0=v), ex, dist, amp, s)
+        us.append(u)
+        sampled.append(su)
+        x0.append(initial_state(sys_, u, p.replace(v0=v), ex, s))
+    x0 = np.array(x0)
+    rng = np.random.default_rng(seed)
+    w = rng.normal(size=(n, len(us))) * (rng.random((n, len(us))) < 0.8)
+    parts = _exact([sys_] * len(us), sampled, x0, output)
+    one_side = [case_inputs(p.replace(v0=v), ex, "unilateral", a, s)[1] for v, ex, _, a in rails]
+    in_phase = np.ptp(_exact([sys_] * len(us), one_side, np.zeros_like(x0), output), axis=1)
+    ref = np.stack(
+        [
+            simulate(sys_, sample_input(_formed(us, c), T), T, x0=c @ x0, outputs=output).y[0]
+            for c in w
+        ]
+    )
+    row = int(sys_.output_index(output)[0])
+    feed = [np.max(np.abs(sys_.D[row] @ u.plus + sys_.E[row] @ u.slope)) for u in sampled]
+    part = np.maximum(np.maximum(np.ptp(parts, axis=1), np.array(feed)), in_phase)
+    scale = np.maximum(np.ptp(ref, axis=1), 1e-3 * (np.abs(w) @ part))
+    assume(np.all(scale > 0))  # not every weight zero
+    ext_ref = np.stack((ref[:, start:].max(axis=1), ref[:, start:].min(axis=1)), axis=1)
+    full = Batch.of(sys_, sampled, T, x0=x0, output=output, weights=w)
+    assert choose(full) == "superposition" and full.n_cases == n and full.n_basis == len(us)
+    lapack = Batch.of(sys_, sampled, T, x0=x0, output=output, weights=w, method="lapack")
+    for name in BACKENDS:
+        for b in (full, lapack):
+            assert _worst(responses(b, backend=name), ref, scale) <= TOL, name
+        got = responses(full.weighted(w, extremes=start), backend=name)
+        assert got.shape == (n, 2)
+        assert _worst(got, ext_ref, scale) <= TOL, name
+
+
+def test_a_weighted_batch_reduces_maps_and_keeps_its_basis():
+    """``reduce`` on chunks, a linear map before it (a causal FIR: the superposition backend maps
+    the basis, the others each case), and the basis responses computed once for every batch
+    made by ``weighted`` from one batch (its inputs read once, K of them)."""
+    from scipy.signal import lfilter
+
+    class Counted(Sequence):
+        def __init__(self, items):
+            self.items, self.reads = items, 0
+
+        def __len__(self):
+            return len(self.items)
+
+        def __getitem__(self, i):
+            self.reads += 1
+            return self.items[i]
+
+    sys_ = case_system(P, S)
+    rails = [("stepped", 1e-3), ("pulsed", 2e-3), ("sinusoidal", 1e-3), ("triangular", 3e-3)]
+    sampled = [case_inputs(P.replace(v0=2.3), ex, "unilateral", a, S)[1] for ex, a in rails]
+    w = np.random.default_rng(3).normal(size=(700, 4))  # more than one reduce chunk
+    basis = _exact([sys_] * 4, sampled, np.zeros((4, 12)), "a_h")
+
+    def fir(y):
+        return lfilter([0.5, 0.3, 0.2], [1.0], y, axis=-1)
+
+    ptp = lambda y: y.max(axis=1) - y.min(axis=1)  # noqa: E731
+    lazy = Counted(sampled)
+    base = Batch.of(sys_, lazy, T)
+    assert base.inputs is lazy  # kept as given: read a chunk at a time
+    for f in (None, fir):
+        want = ptp(w @ basis if f is None else fir(w @ basis))
+        b = base.weighted(w, linear_map=f)
+        got = responses(b, reduce=ptp)
+        assert got.shape == (700,)
+        assert np.max(np.abs(got - want)) <= TOL * want.max()
+        few = Batch.of(sys_, sampled, T, weights=w[:5], linear_map=f)
+        for name in ("exact", "recurrence", "block"):  # the others: each case formed
+            got = responses(few, ptp, backend=name)
+            assert np.max(np.abs(got - want[:5])) <= TOL * want.max(), name
+        ext = responses(base.weighted(w[:9], extremes=7, linear_map=f))
+        y = (w[:9] @ basis) if f is None else fir(w[:9] @ basis)
+        want = np.stack((y[:, 7:].max(axis=1), y[:, 7:].min(axis=1)), axis=1)
+        assert np.max(np.abs(ext - want)) <= TOL * np.ptp(y)
+    assert lazy.reads == 4  # the four basis inputs once, for every batch over base
+    # a batch without weights is its own basis: the superposition backend gives its responses
+    np.testing.assert_array_equal(
+        responses(Batch.of(sys_, sampled, T), backend="superposition"),
+        responses(Batch.of(sys_, sampled, T), backend="recurrence"),
+    )
+    # every weight zero: the case is at rest
+    zero = responses(Batch.of(sys_, sampled, T, weights=np.zeros((2, 4))), backend="exact")
+    assert not zero.any()
+
+
+def test_what_a_weighted_batch_refuses():
+    sys_, other = case_system(P, S), case_system(P.replace(k2=1.2e5), S)
+    _, u = case_inputs(P, "stepped", "unilateral", 1e-3, S)
+    with pytest.raises(ValueError, match=r"weights must have shape \(cases, 2\)"):
+        Batch.of(sys_, [u, u], T, weights=np.ones((3, 3)))
+    with pytest.raises(ValueError, match=r"weights must have shape"):
+        Batch.of(sys_, [u, u], T, weights=np.ones(2))
+    with pytest.raises(ValueError, match="finite"):
+        Batch.of(sys_, [u, u], T, weights=[[1.0, np.nan]])
+    with pytest.raises(ValueError, match="one system"):
+        Batch.of([sys_, other], [u, u], T, weights=np.ones((3, 2)))
+    with pytest.raises(ValueError, match="cross"):
+        Batch.of([sys_], [u], T, cross=True, weights=np.ones((3, 1)))
+    with pytest.raises(ValueError, match="cross"):
+        Batch.of([sys_, other], [u], T, cross=True).weighted(np.ones((3, 1)))
+    with pytest.raises(ValueError, match=r"x0 must have shape \(2, 12\) \(the 2 basis"):
+        Batch.of(sys_, [u, u], T, x0=np.zeros((3, 12)), weights=np.ones((3, 2)))
+    with pytest.raises(ValueError, match="linear_map"):
+        Batch.of(sys_, u, T, weights=np.ones((3, 1)), linear_map="wd")
+    with pytest.raises(ValueError, match="extremes"):
+        Batch.of(sys_, u, T).weighted(np.ones((3, 1)), extremes=T.size)
+    b = Batch.of(sys_, u, T, weights=np.ones((3, 1)), extremes=0)
+    assert choose(b) == "superposition" and choose(b.weighted(np.ones((1, 1))), np.ptp) == (
+        "superposition"
+    )
+    with pytest.raises(ValueError, match="reduce or extremes"):
+        responses(b, reduce=np.ptp)
