@@ -264,7 +264,7 @@ print(json.dumps({
 def bench_batch() -> dict:
     """The batched engine on one core (BLAS pinned to one thread, in a fresh process).
 
-    * superposition (:class:`sim.engines.batch.Basis`, the tolerance study): 20 s at 1 kHz, random
+    * superposition (:mod:`sim.engines.superposition`, the tolerance study): 20 s at 1 kHz, random
       rails with steps and kinks at every joint; flops a case ``2 N K + 2 N``; the attainable
       rate is the measured one-core matrix-product rate for the same shapes;
     * recurrences (:func:`sim.engines.batch.simulate_batch`): 32 stepped rails at different speeds

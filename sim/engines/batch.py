@@ -26,7 +26,9 @@ recurrence
   and the initial states used here (``"rest"``, ``"static"``) are linear in the input, so the
   response of a combination *is* the same combination of the basis responses, exactly (up to
   rounding): ``Y = coeffs @ Y_basis``, one matrix product (``2 N K`` flops a case) instead of
-  ``B`` recurrences.  The basis responses themselves come from :func:`simulate_batch`.
+  ``B`` recurrences.  The basis responses themselves come from :func:`simulate_batch`.  Callers
+  ask the engine interface for it (a weighted batch, ``Batch.of(..., weights=...)``), whose
+  superposition backend (:mod:`sim.engines.superposition`) combines with :class:`Basis`.
 
 Example
 -------
