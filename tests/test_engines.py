@@ -467,6 +467,32 @@ def test_a_weighted_batch_reduces_maps_and_keeps_its_basis():
     assert not zero.any()
 
 
+def test_a_formed_input_is_the_sampled_combination_of_the_rails():
+    """sim.engines.request.combine of sampled rails whose knots fall between samples (several
+    in one interval, of different rails) is the combined rail sampled (:func:`_formed`, then
+    sample_input): the same sub-intervals, the same values to rounding; a rail of weight zero
+    adds no knot."""
+    from elevib.sim.engines.request import combine
+
+    rails = [
+        (2.37, "stepped", "unilateral", 1e-3),
+        (3.1, "pulsed", "parallel", 2e-3),
+        (1.3, "triangular", "symmetrical", 1e-3),
+        (2.37, "sinusoidal", "unilateral", 1e-3),
+    ]
+    got = [case_inputs(P.replace(v0=v), ex, d, a, S) for v, ex, d, a in rails]
+    us, sampled = [g[0] for g in got], [g[1] for g in got]
+    assert sum(u.sub_k.size for u in sampled) >= 10  # knots between samples, several rails
+    for w in ([0.7, -1.3, 0.4, 2.1], [0.7, -1.3, 0.0, 2.1]):
+        a = combine(sampled, np.array(w), T)
+        used = [k for k in range(4) if w[k] != 0.0]
+        b = sample_input(_formed([us[k] for k in used], [w[k] for k in used]), T)
+        np.testing.assert_array_equal(a.sub_k, b.sub_k)
+        for name in ("plus", "minus", "slope", "sub_a", "sub_b", "sub_start", "sub_end"):
+            x, y = getattr(a, name), getattr(b, name)
+            assert np.max(np.abs(x - y), initial=0.0) <= 1e-12 * max(1.0, np.abs(y).max()), name
+
+
 def test_what_a_weighted_batch_refuses():
     sys_, other = case_system(P, S), case_system(P.replace(k2=1.2e5), S)
     _, u = case_inputs(P, "stepped", "unilateral", 1e-3, S)
