@@ -391,10 +391,11 @@ def test_weighted_batches_give_the_exact_responses_of_their_formed_inputs(
 ):
     """A weighted batch (one car, K basis rails with their start states, B random combinations,
     some weights zero) by every backend, full responses and extremes, against the exact solver
-    on each case's input formed explicitly (the knots' union), within :data:`TOL` of the range;
-    a response that is a difference of parts far larger than itself within TOL of a thousandth
-    of its parts' (each basis rail's range, feed-through and range on one side, as
-    :func:`_scales`), weighted by ``|w|``."""
+    on each case's input formed explicitly (the knots' union), each case within its own
+    tolerance by the rule of :func:`_tolerances`: twice the rounding bound of the case formed,
+    or its bound plus the weighted sum of its basis rails' bounds when larger (the
+    superposition's error is the combination of theirs), at least :data:`FLOOR` of the
+    range."""
     v0, k2, c2, L, load, _, _, _, state = car
     p = P.replace(v0=v0, k2=k2, c2=c2).with_spacing(L).with_load(load)
     s = S.replace(initial_state=state)
@@ -408,30 +409,27 @@ def test_weighted_batches_give_the_exact_responses_of_their_formed_inputs(
     x0 = np.array(x0)
     rng = np.random.default_rng(seed)
     w = rng.normal(size=(n, len(us))) * (rng.random((n, len(us))) < 0.8)
-    parts = _exact([sys_] * len(us), sampled, x0, output)
-    one_side = [case_inputs(p.replace(v0=v), ex, "unilateral", a, s)[1] for v, ex, _, a in rails]
-    in_phase = np.ptp(_exact([sys_] * len(us), one_side, np.zeros_like(x0), output), axis=1)
-    ref = np.stack(
-        [
-            simulate(sys_, sample_input(_formed(us, c), T), T, x0=c @ x0, outputs=output).y[0]
-            for c in w
-        ]
-    )
-    row = int(sys_.output_index(output)[0])
-    feed = [np.max(np.abs(sys_.D[row] @ u.plus + sys_.E[row] @ u.slope)) for u in sampled]
-    part = np.maximum(np.maximum(np.ptp(parts, axis=1), np.array(feed)), in_phase)
-    scale = np.maximum(np.ptp(ref, axis=1), 1e-3 * (np.abs(w) @ part))
-    assume(np.all(scale > 0))  # not every weight zero
+    formed = [sample_input(_formed(us, c), T) for c in w]
+    ref = _exact([sys_] * n, formed, w @ x0, output)
+    assume(np.all(np.ptp(ref, axis=1) > 0))  # not a response of exact zeros
+
+    def bounds(inputs, starts):
+        return np.array(
+            [rounding_bound(sys_, u, T, x, output) for u, x in zip(inputs, starts, strict=True)]
+        )
+
+    own, parts = bounds(formed, w @ x0), bounds(sampled, x0)
+    tol = np.maximum(FLOOR * np.ptp(ref, axis=1), np.maximum(2 * own, own + np.abs(w) @ parts))
     ext_ref = np.stack((ref[:, start:].max(axis=1), ref[:, start:].min(axis=1)), axis=1)
     full = Batch.of(sys_, sampled, T, x0=x0, output=output, weights=w)
     assert choose(full) == "superposition" and full.n_cases == n and full.n_basis == len(us)
     lapack = Batch.of(sys_, sampled, T, x0=x0, output=output, weights=w, method="lapack")
     for name in BACKENDS:
         for b in (full, lapack):
-            assert _worst(responses(b, backend=name), ref, scale) <= TOL, name
+            assert _within(responses(b, backend=name), ref, tol), name
         got = responses(full.weighted(w, extremes=start), backend=name)
         assert got.shape == (n, 2)
-        assert _worst(got, ext_ref, scale) <= TOL, name
+        assert _within(got, ext_ref, tol), name
 
 
 def test_a_weighted_batch_reduces_maps_and_keeps_its_basis():
