@@ -27,17 +27,8 @@ from elevib.reports.data.sweep_ranges import (
     VELOCITIES,
 )
 from elevib.reports.io import write_csv, write_json
-from elevib.sim.cases.run import (
-    EXCITATIONS,
-    Settings,
-    case_inputs,
-    case_system,
-    check_budget,
-    check_case,
-    initial_state,
-    metric,
-    response,
-)
+from elevib.sim.cases import run as cases
+from elevib.sim.cases.run import EXCITATIONS, Settings, metric, response
 from elevib.sim.contact import contact as ct
 from elevib.sim.engines.dispatch import Batch, responses
 from elevib.sim.engines.solver import time_grid
@@ -155,29 +146,23 @@ def compute_fig9(
     """Each rail model at H = 1.0-3.5 mm (step 0.5).
 
     The model is linear in ``H`` (the rails are ``H`` times a shape, the start state is linear
-    in the rails): a weighted batch a rail model, its basis the rails at 1 mm and its weights
-    ``H / 1 mm`` (the engine interface's superposition backend: the same record as a run at
-    ``H`` to round-off, ~1e-16 relative; ``tests/test_report_data.py`` compares with direct
-    runs).  The basis response by the recurrences' ``lapack`` method, the single-case call's.
+    in the rails): a weighted batch a rail model, its basis the rails at 1 mm, its weights ``H /
+    1 mm`` (the superposition backend, by the single-case call's ``lapack``: the same record as
+    a run at ``H`` to round-off; ``tests/test_report_data.py`` compares with direct runs).
 
     Keys: ``amplitudes_mm``, ``pp`` {model: [metric per amplitude]}; series columns ``t`` and
     ``<model>_H<h>`` (e.g. ``stepped_H1.5``).
     """
-    series = {} if series is None else series
-    amps = [1.0, 1.5, 2.0, 2.5, 3.0, 3.5]
-    out = {}
-    system, t = case_system(p, s), time_grid(s.duration, s.fs)
-    weights = np.array(amps)[:, None]
+    series, out, amps = {} if series is None else series, {}, [1.0, 1.5, 2.0, 2.5, 3.0, 3.5]
+    system, t, weights = cases.case_system(p, s), time_grid(s.duration, s.fs), np.c_[amps]
     for ex in EXCITATIONS:
-        check_case(ex, DISTRIBUTION, 1e-3)
-        check_budget(p, ex, s, len(amps))
-        u, sampled = case_inputs(p, ex, DISTRIBUTION, 1e-3, s)
-        x0 = initial_state(system, u, p, ex, s)[None, :]
+        cases.check_case(ex, DISTRIBUTION, 1e-3)
+        cases.check_budget(p, ex, s, len(amps))
+        u, sampled = cases.case_inputs(p, ex, DISTRIBUTION, 1e-3, s)
+        x0 = cases.initial_state(system, u, p, ex, s)[None, :]
         ys = responses(Batch.of(system, sampled, t, x0=x0, weights=weights, method="lapack"))
-        out[ex] = []
-        for a, y in zip(amps, ys, strict=True):
-            series[f"{ex}_H{a:g}"] = y
-            out[ex].append(metric(y, s))
+        series.update({f"{ex}_H{a:g}": y for a, y in zip(amps, ys, strict=True)})
+        out[ex] = [metric(y, s) for y in ys]
     series["t"] = np.arange(next(iter(series.values())).size) / s.fs
     return {"amplitudes_mm": amps, "pp": out, "distribution": DISTRIBUTION, "v0": p.v0}
 
