@@ -11,9 +11,12 @@ of ``reduce`` on chunks of responses):
                the cases of one system (:func:`sim.engines.batch.simulate_batch`)
 ``"block"``    :mod:`sim.engines.responses`: the recurrences as matrix products over
                blocks of samples, with its own extremes path (no ``(B, N)`` array)
+``"superposition"``  :mod:`sim.engines.superposition`: a weighted batch's cases (linear
+               combinations of ``K`` basis inputs of one system) as the same combinations
+               of the ``K`` basis responses (the recurrences'), one GEMM
 =============  =======================================================================
 
-All three compute the same discretisation (first-order hold, knots between samples split
+All four compute the same discretisation (first-order hold, knots between samples split
 exactly), so they agree to rounding, and how far rounding goes depends on the case: against an
 mpmath truth of that discretisation (tests/test_conformance.py), every backend is within 1e-12
 of the response's range on the Table 1 cases from rest (1.3e-13 at most), but the modal engines
@@ -22,7 +25,11 @@ range, up to about 2000 from a periodic start), and the solver's real second-ord
 (exact and recurrence backends) amplifies rounding by about ``1 / sin(h omega)`` of the slow
 modes: up to 3e-10 of the range on random cases of 1000 samples.  tests/test_engines.py holds
 each backend to the exact one within twice a rounding bound computed per case (never tighter
-than 1e-12 of the range), and within 1e-12 on the Table 1 cases from rest.
+than 1e-12 of the range), and within 1e-12 on the Table 1 cases from rest; weighted batches
+against the exact solver on each case's input formed explicitly.  Every backend takes every
+batch: the others run a weighted batch by forming each case's input
+(:func:`sim.engines.request.combine`), the superposition backend runs a batch without weights
+by the recurrences (its own basis).
 
 The word ``backend`` names the engine; ``batch.method`` the recurrence algorithm inside the
 engines that have one (lapack|lfilter).
@@ -30,7 +37,8 @@ engines that have one (lapack|lfilter).
 With ``backend="auto"`` the dispatcher chooses (:func:`choose`), by the batch alone (the same
 call gives the same bits in any process): the block engine for extremes and for cases reduced
 chunk by chunk or spread over several systems; the recurrences for the full responses of one
-system.  A caller says what it needs (full responses, a reduction, extremes), not how.
+system; superposition for weighted batches.  A caller says what it needs (full responses, a
+reduction, extremes), not how.
 
 Example
 -------
@@ -55,7 +63,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from elevib.sim.engines import exact, recurrence
+from elevib.sim.engines import exact, recurrence, superposition
 from elevib.sim.engines import responses as block
 from elevib.sim.engines.request import Batch
 
@@ -66,16 +74,23 @@ BACKENDS: dict[str, Callable] = {
     "exact": exact.run,
     "recurrence": recurrence.run,
     "block": block.run,
+    "superposition": superposition.run,
 }
 
 
 def choose(batch: Batch, reduce: Callable | None = None) -> str:
     """The backend ``"auto"`` takes for ``batch`` (and whether a ``reduce`` is given).
 
+    * weights (cases combined from a shared basis): ``"superposition"``, whatever else (the
+      others form every case's input, with the knots of all its basis inputs, and run it: at
+      least a basis response's work a case, where superposition spends ``K`` basis responses,
+      kept across the batches of one basis, and a row of one GEMM a case);
     * extremes: ``"block"`` (its extremes path forms no ``(B, N)`` array);
     * the full responses of one system (no ``cross``): ``"recurrence"``;
     * otherwise (several systems, ``cross``, or a reduction): ``"block"``.
     """
+    if batch.weights is not None:
+        return "superposition"
     if batch.extremes is not None:
         return "block"
     if reduce is None and not batch.cross and batch.n_distinct_systems == 1:
@@ -97,7 +112,7 @@ def responses(
     reduce : callable, optional
         Applied to chunks of responses ``(b, N)``, one value (or row) a case; the results are
         stacked.  Not with ``batch.extremes``.
-    backend : {"auto", "exact", "recurrence", "block"}
+    backend : {"auto", "exact", "recurrence", "block", "superposition"}
         Which engine; ``"auto"``: :func:`choose`.
 
     Returns
