@@ -578,7 +578,7 @@ def bench_public_call() -> dict:
             f"public_cold_{m}": lambda m=m: cold(method=m),
             f"public_cold_nofinal_{m}": lambda m=m: cold(method=m, final_state=False),
         }
-    out = {f"{k}_s": v for k, v in _rounds(variants).items()}
+    out = {f"{k}_s": v for k, v in _rounds(variants, rounds=40).items()}
     for m in ("lapack", "lfilter"):
         for key in ("public", "public_cold"):
             out[f"{key}_over_engine_{m}"] = out[f"{key}_{m}_s"] / out[f"engine_final_{m}_s"]
@@ -605,8 +605,10 @@ def bench_public_call() -> dict:
     y = np.atleast_2d(y.outputs)[0]
     out["control_forced_response_s"] = _best(with_control, repeat=5)
     out["control_max_difference_rel_x"] = float(np.max(np.abs(y - ref)) / np.max(np.abs(ref)))
-    # against the public call with nothing kept: the call a python-control user would replace
+    # against the public call with nothing kept (the call a python-control user would replace),
+    # and with its system and rails kept from an earlier call
     out["control_over_public"] = out["control_forced_response_s"] / out["public_cold_lapack_s"]
+    out["control_over_public_kept"] = out["control_forced_response_s"] / out["public_lapack_s"]
     return out
 
 

@@ -53,7 +53,9 @@ def print_table(r: dict) -> None:
             lines.append(
                 f"| python-control forced_response, same case | "
                 f"{c['control_forced_response_s'] * 1e3:.1f} ms: the public call (nothing kept) is "
-                f"{c['control_over_public']:.0f}x faster (x differs by "
+                f"{c['control_over_public']:.0f}x faster "
+                f"({c['control_over_public_kept']:.0f}x with its system and rails kept; "
+                "x differs by "
                 f"{c['control_max_difference_rel_x']:.1e}) | >= 25x |"
             )
     if "sweeps" in r:
