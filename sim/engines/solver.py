@@ -237,48 +237,30 @@ def sample_input(u: PiecewiseLinearLike, t: np.ndarray, h: float | None = None) 
         raise ValueError(
             f"the record [{t[0]}, {t[-1]}] s is not inside the input's knots [{T[0]}, {T[-1]}] s"
         )
-    # Value on the segment that contains each sample (right-continuous): the samples come in
-    # runs, one per knot from the first sample at or after it, and run i lies on segment i - 1
-    # (clipped to the first and the last segment).
+    # Each sample's segment (right-continuous), by runs: one a knot, from its first sample at or
+    # after it, run i on segment i - 1 (clipped); repeat and take give C order, [:, j] does not.
     runs = np.diff(np.searchsorted(t, T), prepend=0, append=t.size)
     seg = np.clip(np.arange(-1, T.size), 0, T.size - 2)
-    dT = np.diff(T)
-    seg_slope = (L[:, 1:] - R[:, :-1]) / dT
+    seg_slope = (L[:, 1:] - R[:, :-1]) / np.diff(T)
     g = np.rint((T - t[0]) / h).astype(np.int64)
-    inside = (g >= 0) & (g < t.size)
-    on_grid = inside & (np.abs(T - t[np.clip(g, 0, t.size - 1)]) <= tol)
+    on_grid = (g >= 0) & (g < t.size) & (np.abs(T - t[np.clip(g, 0, t.size - 1)]) <= tol)
     kk = np.flatnonzero(on_grid)
-    # (All give C-ordered rows, as the row-wise products of the solver want, and are several
-    # times faster than fancy indexing [:, j], which returns Fortran order.)
-    every = kk.size == t.size and np.array_equal(g[kk], np.arange(t.size))
-    if every:  # one knot on each sample (a smooth rail on its grid): the knots' own values
-        plus, minus = R.take(kk, axis=1), L.take(kk, axis=1)
+    if kk.size == t.size and np.array_equal(g[kk], np.arange(t.size)):  # a knot on each sample
+        plus, minus = R.take(kk, axis=1), L.take(kk, axis=1)  # (a smooth rail on its grid)
         slope = seg_slope.take(np.minimum(kk, T.size - 2), axis=1)
-    elif not (seg_slope.view(np.int64).any() or runs[0] or np.signbit(t[0])):
-        # Every slope +0.0 (a stepped or pulsed rail) and every t - T_j >= +0.0: the products
-        # are +0.0, so each sample is its segment's R + 0.0.
-        slope, plus = np.zeros((L.shape[0], t.size)), np.repeat(R[:, seg] + 0.0, runs, axis=1)
-    elif 8 * T.size < t.size:  # long runs (few knots): each segment's column repeated
+    else:  # R_j + slope_j (t - T_j); every slope +0.0 and t - T_j >= +0.0 (stepped): R_j + 0.0
+        flat = not (seg_slope.view(np.int64).any() or runs[0] or np.signbit(t[0]))
         slope = np.repeat(seg_slope[:, seg], runs, axis=1)
-        R_j, T_j = np.repeat(R[:, seg], runs, axis=1), np.repeat(T[seg], runs)
-        plus = R_j + slope * (t - T_j)
-    else:  # short runs: the segment of each sample taken
-        j = np.repeat(seg, runs)
-        slope, R_j, T_j = np.take(seg_slope, j, axis=1), np.take(R, j, axis=1), T[j]
-        plus = R_j + slope * (t - T_j)
-    if not every:  # the knots on the grid give their own values there
-        minus = plus.copy()
-        plus[:, g[kk]] = R.take(kk, axis=1)
-        minus[:, g[kk]] = L.take(kk, axis=1)
-        has_next = kk + 1 < T.size
-        slope[:, g[kk[has_next]]] = seg_slope.take(kk[has_next], axis=1)
-
+        plus = np.repeat(R[:, seg] + 0.0 if flat else R[:, seg], runs, axis=1)
+        if not flat:
+            plus += slope * (t - np.repeat(T[seg], runs))
+        minus = plus.copy()  # and at a knot on the grid, its own limits
+        plus[:, g[kk]], minus[:, g[kk]] = R.take(kk, axis=1), L.take(kk, axis=1)
+        slope[:, g[kk[kk + 1 < T.size]]] = seg_slope.take(kk[kk + 1 < T.size], axis=1)
     # Knots strictly inside an interval cut it into sub-intervals.
     idx = np.flatnonzero(~on_grid & (T > t[0]) & (T < t[-1]))
     if idx.size == 0:  # every knot on the grid: no sub-intervals
-        none = np.zeros(0)
-        cut = np.zeros((L.shape[0], 0))
-        return SampledInput(plus, minus, slope, np.zeros(0, np.int64), none, none, cut, cut)
+        return SampledInput(plus, minus, slope, idx, *np.zeros((2, 0)), *np.zeros((2, len(L), 0)))
     ks = np.floor((T[idx] - t[0]) / h).astype(np.int64)
     first = np.r_[True, ks[1:] != ks[:-1]]
     last = np.r_[ks[1:] != ks[:-1], True]
