@@ -59,11 +59,12 @@ import numpy as np
 from elevib.sim.cases.run import (
     case_inputs,
     case_metrics,
+    case_rails,
     check_budget,
     check_case,
     initial_state,
+    rail_span,
     start_states,
-    temporal_period,
 )
 from elevib.sim.cases.settings import Settings, samples
 from elevib.sim.engines.batch import check_grid
@@ -80,7 +81,6 @@ from elevib.sim.rails.excitation import (
     channel_offsets,
     distribution_signs,
     make_profile,
-    rail_inputs,
 )
 from elevib.sim.rails.rail_samples import read_many, sample_rails_many
 from elevib.sim.rails.survey import Rails, survey_case_inputs
@@ -330,9 +330,7 @@ def _dedup(rails, distribution, settings) -> tuple[np.ndarray, np.ndarray]:
     input_of, start_of = [], []
     for r in rails:
         s = r.settings or settings
-        t_input = s.duration
-        if r.survey is None and s.initial_state == "periodic":  # as case_rails
-            t_input = max(t_input, temporal_period(r.params, r.excitation, s))
+        t_input = s.duration if r.survey is not None else rail_span(r.params, r.excitation, s)
         key = (
             _key(r.params) if r.survey is not None else rail_car(r.params, r.excitation, s),
             _key(r.profile),
@@ -356,12 +354,7 @@ def _profile_inputs(r: Rail, distribution: str, s: Settings) -> tuple:
     """``(PiecewiseLinear, SampledInput)`` of a rail of a given profile (:attr:`Rail.profile`),
     as :func:`sim.cases.run.case_rails` makes the rails of an envelope: over the record, or one
     whole period for a periodic start."""
-    t_input = s.duration
-    if s.initial_state == "periodic":
-        t_input = max(t_input, temporal_period(r.params, r.excitation, s))
-    u = rail_inputs(
-        "user", distribution, None, r.params, t_input, s.fs, profile=r.profile, lead=s.lead
-    )
+    u = case_rails(r.params, r.excitation, distribution, None, s, profile=r.profile)
     return u, sample_input(u, time_grid(s.duration, s.fs))
 
 

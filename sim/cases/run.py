@@ -49,6 +49,7 @@ __all__ = [
     "clear_case_caches",
     "metric",
     "peak_to_peak",
+    "rail_span",
     "response",
     "EXCITATIONS",
     "ResolutionWarning",
@@ -507,19 +508,34 @@ def _case_inputs(params, excitation, distribution, amplitude, settings) -> tuple
     return u, sample_input(u, t), t
 
 
+def rail_span(params: Parameters, excitation: str, settings: Settings) -> float:
+    """The time the rails of a case must cover [s]: the record, or one whole rail period when
+    that is longer and the start is periodic (:func:`initial_state` integrates over it)."""
+    if settings.initial_state != "periodic":
+        return settings.duration
+    return max(settings.duration, temporal_period(params, excitation, settings))
+
+
 def case_rails(
-    params: Parameters, excitation: str, distribution: str, amplitude: float, settings: Settings
+    params: Parameters,
+    excitation: str,
+    distribution: str,
+    amplitude: float,
+    settings: Settings,
+    profile=None,
 ):
-    """The rail inputs of a case (a :class:`~elevib.sim.rails.excitation.PiecewiseLinear`).
+    """The rail inputs of a case (a :class:`~elevib.sim.rails.excitation.PiecewiseLinear`),
+    over :func:`rail_span`.
 
     With ``settings.rise == "envelope"`` each step and pulse of the rail is the roller's envelope
-    (:func:`sim.rails.envelope.rail_profile`); the printed rails of Eqs. (5)-(8) otherwise.
+    (:func:`sim.rails.envelope.rail_profile`); the printed rails of Eqs. (5)-(8) otherwise.  A
+    given ``profile`` (a rail's shape along the hoistway, already at its amplitude) stands in
+    for the rail model's.
     """
-    t_input = settings.duration
-    if settings.initial_state == "periodic":
-        t_input = max(t_input, temporal_period(params, excitation, settings))
-    if settings.rise != "step" and excitation in STEPPED_MODELS:
+    t_input = rail_span(params, excitation, settings)
+    if profile is None and settings.rise != "step" and excitation in STEPPED_MODELS:
         profile = rail_profile(excitation, amplitude, params, settings.period, settings.rise)
+    if profile is not None:
         return rail_inputs(
             "user",
             distribution,

@@ -67,13 +67,7 @@ def simulate(
     -------
     HertzResponse
     """
-    if backend not in BACKENDS:
-        raise ValueError(f"backend = {backend!r}: must be one of {', '.join(BACKENDS)}")
-    if backend == "stacked" and not sys.c1:
-        rt = cs.RTOL if rtol is None else rtol
-        return cs.simulate_many(sys, [rail], t, rtol=rt, atol=atol, energy=energy)[0]
-    rtol = RTOL if rtol is None else rtol
-    return simulate_pieces(sys, rail, t, rtol, atol, energy, backend, method)
+    return simulate_rails(sys, [rail], t, rtol, atol, energy, backend, method)[0]
 
 
 def simulate_rails(
@@ -90,7 +84,8 @@ def simulate_rails(
 
     The stacked engine integrates them all at once (one integration of every case, each
     meeting ``rtol``); with tyre damping (``c1 > 0``) it cannot, and ``"stacked"`` then runs
-    each rail by ``"lsoda"``, as :func:`simulate` does.  The other engines run rail by rail.
+    each rail by ``"lsoda"``.  The other engines run rail by rail.  :func:`simulate` is this
+    for one rail.
     """
     if backend not in BACKENDS:
         raise ValueError(f"backend = {backend!r}: must be one of {', '.join(BACKENDS)}")
@@ -98,7 +93,8 @@ def simulate_rails(
         rt = cs.RTOL if rtol is None else rtol
         return cs.simulate_many(sys, list(rails), t, rtol=rt, atol=atol, energy=energy)
     engine = "lsoda" if backend == "stacked" else backend
-    return [simulate(sys, r, t, rtol, atol, energy, engine, method) for r in rails]
+    rt = RTOL if rtol is None else rtol
+    return [simulate_pieces(sys, r, t, rt, atol, energy, engine, method) for r in rails]
 
 
 def case_response(
